@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from reliability._longterm_solver import _general_terms, _scaled_terms, _ShapeTable, _solve_terms
 from seastates._validation import (
     ShipStrengthWarning,
     check_finite,
@@ -58,6 +59,7 @@ __all__ = [
     "resolve_cells",
     "return_value",
     "value_at_probability",
+    "value_at_probability_scaled",
     "weibull_fit",
     "zero_crossing_rate",
 ]
@@ -210,18 +212,16 @@ def value_at_probability(q, m0, m2, weights, *, rtol: float = 1e-12, max_iter: i
 
     Notes
     -----
-    Implementation (speed only): points are processed in blocks of about 64k
-    (point, condition) terms with preallocated buffers; in a block the terms are written
-    relative to q, e_i = exp(ln(c_i/q) − u/2m0_i) ≤ 1 for every u ≥ u0, so Q/q = Σ e_i and
-    the Newton step is ln(Σe)·Σe / Σ(e_i/2m0_i) without a log-sum-exp shift. Terms with
-    e_i < e^{-700} at u0 (they only decrease) are dropped and exponents are floored at −700
-    (numpy's exp is slow on subnormal results): that changes Σe ≥ 1 by < n_conditions·1e-304.
+    Implementation (speed only): blocks of about ``_VALUE_BLOCK`` (point, condition) terms;
+    in a block the terms are written relative to q, e_i(u) = exp(ln(c_i/q) − u/2m0_i) ≤ 1
+    for every u ≥ u0, so Q/q = Σ e_i and the Newton step is ln(Σe)·Σe / Σ(e_i/2m0_i).
+    Terms that cannot matter at the root are dropped with a certified bound
+    (:func:`_solve_terms`) and Newton only touches the survivors.
+    :func:`value_at_probability_scaled` is the same solver for moments given per spectrum
+    shape.
     """
-    q = check_finite("q", q)
-    bad = (q <= 0) | (q >= 1)
-    if bad.any():
-        raise ValueError(f"q must be a probability in (0, 1), got {q[bad].ravel()[0]:.6g}")
-    check_positive("rtol", rtol)
+    log_q = _check_q(q)
+    _check_solver(rtol, max_iter)
     m0 = _nonnegative("m0", m0)
     m2 = _nonnegative("m2", m2)
     if m0.ndim == 0:
@@ -230,69 +230,106 @@ def value_at_probability(q, m0, m2, weights, *, rtol: float = 1e-12, max_iter: i
     n_cond = m0.shape[-1]
     w = _check_weights(weights, n_cond)
     lead = np.broadcast_shapes(m0.shape[:-1], w.shape[:-1])  # shape of the cycle shares' leading axes
-    shape = np.broadcast_shapes(q.shape, lead)
+    shape = np.broadcast_shapes(log_q.shape, lead)
     full = (*shape, n_cond)
     m0f = np.broadcast_to(m0, full).reshape(-1, n_cond)
     m2f = np.broadcast_to(m2, full).reshape(-1, n_cond)
-    wf = np.broadcast_to(w, (*shape, w.shape[-1])).reshape(-1, w.shape[-1]) if w.ndim > 1 else w[None, :]
-    log_q = np.broadcast_to(np.log(q), shape).reshape(-1)
-    n_pts = log_q.size
-    u = np.zeros(n_pts)
-    rows = max(1, _VALUE_BLOCK // max(n_cond, 1))
-    bufs = [np.empty((min(rows, n_pts), n_cond)) for _ in range(3)]
-    tiny = np.finfo(float).tiny
-    failed = 0
-    for r0 in range(0, n_pts, rows):
-        rs = slice(r0, min(n_pts, r0 + rows))
-        k = rs.stop - rs.start
-        lcq, inv, t = (b[:k] for b in bufs)
-        wb = wf if wf.shape[0] == 1 else wf[rs]
-        alive = _shift_terms(m0f[rs], m2f[rs], wb, log_q[rs], lcq, inv, t)
-        ub = np.zeros(k)
-        todo = np.flatnonzero(alive)
-        if todo.size:
-            # u0 = max_i 2 m0_i ln(c_i/q) = max_i lcq_i / inv_i over the terms with cycles
-            with np.errstate(divide="ignore", invalid="ignore"):
-                np.divide(lcq, inv, out=t)
-            t[inv == 0.0] = 0.0
-            ub[todo] = np.maximum(t[todo].max(axis=-1), 0.0)
-            # drop terms below e^-700 at u0 (they only decrease with u)
-            np.multiply(inv, ub[:, None], out=t)
-            np.subtract(lcq, t, out=t)
-            gone = t < -_EXP_FLOOR
-            lcq[gone] = -_EXP_FLOOR
-            inv[gone] = 0.0
-        for _ in range(max_iter):
-            if todo.size == 0:
-                break
-            lt, it_, tt = (lcq, inv, t) if todo.size == k else (lcq[todo], inv[todo], t[: todo.size])
-            np.multiply(it_, ub[todo, None], out=tt)
-            np.subtract(lt, tt, out=tt)
-            np.maximum(tt, -_EXP_FLOOR, out=tt)
-            np.exp(tt, out=tt)
-            s0 = tt.sum(axis=-1)  # Q(u)/q
-            np.multiply(tt, it_, out=tt)
-            s1 = tt.sum(axis=-1)  # −d(Q/q)/du
-            step = np.log(s0) * s0 / s1  # −f/f' with f = ln(Q/q), f' = −s1/s0
-            ub[todo] += step
-            done = np.abs(step) <= rtol * np.maximum(ub[todo], tiny)
-            todo = todo[~done]
-        failed += todo.size
-        u[rs] = ub
-    if failed:
-        warnings.warn(
-            f"value_at_probability: Newton iteration did not converge to rtol={rtol:g} in {max_iter} "
-            f"iterations at {failed} point(s); values there are lower bounds",
-            ShipStrengthWarning,
-            stacklevel=2,
-        )
-    return np.sqrt(np.maximum(u, 0.0)).reshape(shape)
+    w = np.broadcast_to(w, w.shape[:-1] + (n_cond,))
+    wf = np.broadcast_to(w, (*shape, n_cond)).reshape(-1, n_cond) if w.ndim > 1 else w
+    log_qf = np.broadcast_to(log_q, shape).reshape(-1)
+
+    def block_terms(rs):
+        return _general_terms(m0f[rs], m2f[rs], wf if wf.ndim == 1 else wf[rs], log_qf[rs], rtol)
+
+    u = _solve_blocks(log_qf.size, n_cond, block_terms, rtol, max_iter)
+    return np.sqrt(u).reshape(shape)
 
 
-#: (point, condition) terms per block of :func:`value_at_probability` (speed only).
+def value_at_probability_scaled(q, shape_m0, shape_m2, *, moment_scale, shape_index, weights,
+                                rtol: float = 1e-12, max_iter: int = 100):
+    """:func:`value_at_probability` for moments given per spectrum shape and scaled per condition.
+
+    Same as ``value_at_probability(q, m0, m2, weights)`` with
+    ``m0[..., c] = moment_scale[c] * shape_m0[..., shape_index[c]]`` and likewise m2, for
+    sea states whose spectra are one shape times a factor (Bretschneider, Pierson–Moskowitz,
+    JONSWAP of fixed γ: S = Hs² f(ω; Tz)), so that ν0 = √(m2/m0)/2π is a property of the
+    shape and only m0 changes per condition. The expanded (points × conditions) moments are
+    never formed.
+
+    Parameters
+    ----------
+    q : array_like
+        Probability per cycle, 0 < q < 1, broadcasting with ``shape_m0.shape[:-1]``.
+    shape_m0, shape_m2 : array_like, shape (..., n_shapes)
+        Moments per shape (unit², unit²/s²), ≥ 0, broadcasting against each other.
+    moment_scale : array_like, shape (n_conditions,)
+        Factor of the moments of each condition, ≥ 0 (e.g. (Hs/Hs_ref)²); 0 = no cycles.
+    shape_index : array_like of int, shape (n_conditions,)
+        Shape of each condition, 0 ≤ shape_index < n_shapes.
+    weights : array_like, shape (n_conditions,)
+        Condition probabilities, summing to 1.
+    rtol, max_iter
+        As in :func:`value_at_probability` (keyword-only).
+
+    Returns
+    -------
+    ndarray, shape broadcast(q, shape_m0[..., 0])
+        x (response unit); 0 for points where no condition has cycles.
+    """
+    log_q = _check_q(q)
+    _check_solver(rtol, max_iter)
+    sm0 = _nonnegative("shape_m0", shape_m0)
+    sm2 = _nonnegative("shape_m2", shape_m2)
+    if sm0.ndim == 0:
+        raise ValueError(f"shape_m0 must have a last axis over shapes, got shape {sm0.shape}")
+    sm0, sm2 = np.broadcast_arrays(sm0, sm2)
+    n_shapes = sm0.shape[-1]
+    scale = _nonnegative("moment_scale", moment_scale)
+    if scale.ndim != 1:
+        raise ValueError(f"moment_scale must be one-dimensional (one per condition), got shape {scale.shape}")
+    n_cond = scale.size
+    index = np.asarray(shape_index)
+    if index.shape != (n_cond,) or (index.size and not np.issubdtype(index.dtype, np.integer)):
+        raise ValueError(f"shape_index must be integers of shape ({n_cond},) (one per condition), got "
+                         f"{index.dtype} of shape {index.shape}")
+    if index.size and (index.min() < 0 or index.max() >= n_shapes):
+        bad = index[(index < 0) | (index >= n_shapes)][0]
+        raise ValueError(f"shape_index must be in [0, {n_shapes}) (columns of shape_m0), got {bad}")
+    w = _check_weights(weights, n_cond)
+    if w.shape != (n_cond,):
+        raise ValueError(f"weights must have shape ({n_cond},) (one per condition), got shape {w.shape}")
+    shape = np.broadcast_shapes(log_q.shape, sm0.shape[:-1])
+    full = (*shape, n_shapes)
+    sm0f = np.broadcast_to(sm0, full).reshape(-1, n_shapes)
+    sm2f = np.broadcast_to(sm2, full).reshape(-1, n_shapes)
+    log_qf = np.broadcast_to(log_q, shape).reshape(-1)
+    # conditions with moment_scale = 0 (m0 = 0) or weight 0 produce no cycles: left out
+    cond = np.flatnonzero((scale > 0) & (w > 0))
+    table = _ShapeTable(scale[cond], index[cond], w[cond], n_shapes)
+
+    def block_terms(rs):
+        return _scaled_terms(sm0f[rs], sm2f[rs], table, log_qf[rs], rtol)
+
+    u = _solve_blocks(log_qf.size, max(cond.size, 1), block_terms, rtol, max_iter)
+    return np.sqrt(u).reshape(shape)
+
+
+#: (point, condition) terms per block of :func:`value_at_probability` (speed only: the
+#: block's temporaries stay in the core's cache; measured best of 2^16, 2^18, 2^20).
 _VALUE_BLOCK = 65536
-#: Exponent floor of :func:`value_at_probability`: e^-700 ≈ 1e-304 is still a normal float.
-_EXP_FLOOR = 700.0
+def _check_q(q) -> np.ndarray:
+    """ln q of a probability array, 0 < q < 1."""
+    q = check_finite("q", q)
+    bad = (q <= 0) | (q >= 1)
+    if bad.any():
+        raise ValueError(f"q must be a probability in (0, 1), got {q[bad].ravel()[0]:.6g}")
+    return np.log(q)
+
+
+def _check_solver(rtol, max_iter) -> None:
+    check_positive("rtol", rtol)
+    if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
+        raise ValueError(f"max_iter must be an integer >= 1, got {max_iter!r}")
 
 
 def _nonnegative(name, value):
@@ -303,34 +340,31 @@ def _nonnegative(name, value):
     return check_nonnegative(name, value)
 
 
-def _shift_terms(m0, m2, w, log_q, lcq, inv, scratch):
-    """Fill ``lcq`` = ln(c_i/q) and ``inv`` = 1/(2 m0_i) for one block of points.
+def _solve_blocks(n_pts, n_cond, block_terms, rtol, max_iter) -> np.ndarray:
+    """u = x² of every point, in blocks of points; ``block_terms(rows)`` gives their terms.
 
-    c_i = w_i ν0_i / Σ_j w_j ν0_j are the cycle shares of :func:`_cycle_shares` (the same
-    operations, so the same values); terms without cycles (c_i = 0) get lcq = −700 and
-    inv = 0, i.e. e_i = e^-700 that never changes. Returns the points that have cycles.
-    ``scratch`` is a buffer of the block's shape.
+    ``block_terms`` returns ``(live, lcq, inv, starts, m0max)`` (see :func:`_solve_terms`)
+    for the points ``rows`` (a slice); ``live`` are the block's points with cycles.
+    Allocates everything per call (no module-level buffers): safe to call from threads.
     """
-    active = (m0 > 0) & (m2 > 0)
-    if active.all():
-        np.divide(m2, m0, out=scratch)
-        np.sqrt(scratch, out=scratch)
-        scratch /= _TWO_PI  # ν0, as zero_crossing_rate
-    else:
-        scratch[...] = np.where(active, np.sqrt(np.where(active, m2, 1.0) / np.where(active, m0, 1.0)) / _TWO_PI, 0.0)
-    np.multiply(w, scratch, out=scratch)  # w ν0
-    rate = scratch.sum(axis=-1)
-    alive = rate > 0
-    np.divide(scratch, np.where(alive, rate, 1.0)[:, None], out=scratch)  # c
-    cycles = scratch > 0
-    with np.errstate(divide="ignore"):
-        np.log(scratch, out=lcq)
-    lcq -= log_q[:, None]
-    np.divide(0.5, m0, out=inv, where=cycles)
-    if not cycles.all():
-        inv[~cycles] = 0.0
-        lcq[~cycles] = -_EXP_FLOOR
-    return alive
+    u = np.zeros(n_pts)
+    rows = max(1, _VALUE_BLOCK // max(n_cond, 1))
+    failed = 0
+    for r0 in range(0, n_pts, rows):
+        rs = slice(r0, min(n_pts, r0 + rows))
+        live, lcq, inv, starts, m0max = block_terms(rs)
+        if live.size:
+            ub, nf = _solve_terms(lcq, inv, starts, m0max, n_cond, rtol, max_iter)
+            u[r0 + live] = ub
+            failed += nf
+    if failed:
+        warnings.warn(
+            f"value_at_probability: Newton iteration did not converge to rtol={rtol:g} in {max_iter} "
+            f"iterations at {failed} point(s); values there are lower bounds",
+            ShipStrengthWarning,
+            stacklevel=3,
+        )
+    return u
 
 
 def cycles_per_year(m0, m2, weights, *, fraction_at_sea: float = 1.0):
