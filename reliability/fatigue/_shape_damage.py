@@ -140,6 +140,7 @@ class _Plan:
     x_cut: float = math.inf  # Q(a1) = 0, P(a2) = 1 from here (spectral_methods._negligible_x)
     u_cut: float = math.inf  # x_cut ** (1/h)
     x_th: float = 0.0  # P(a2) from scipy below this x (spectral_methods._gamma_qp_sums)
+    x_full: float = 0.0  # pairs below: both branches in full, out of the suffix sums (_full_threshold)
     k1g: float = 0.0  # Γ(a1) K1
     k2g: float = 0.0  # Γ(a2) K2
     rho: float = 0.0  # Γ(a2) K2 / (Γ(a1) K1)
@@ -169,8 +170,25 @@ def _plan(sn: SNCurve, h: float) -> _Plan:
     q_coef = tuple(1.0 / math.gamma(j + 1.0 + frac) for j in range(n1))
     delta = round(a2 - a1)
     extra = tuple(k2 * math.gamma(a2) / (math.gamma(a2 - i) * g1 * k1) for i in range(delta))
+    rho = g2 * k2 / (g1 * k1)
     return _Plan(closed=True, frac=frac, delta=delta, x_cut=x_cut, u_cut=x_cut ** (1.0 / h), x_th=float(x_th),
-                 k1g=g1 * k1, k2g=g2 * k2, rho=g2 * k2 / (g1 * k1), q_coef=q_coef, extra_coef=extra, **base)
+                 x_full=_full_threshold(a1, a2, rho, float(x_th)), k1g=g1 * k1, k2g=g2 * k2, rho=g2 * k2 / (g1 * k1), q_coef=q_coef, extra_coef=extra, **base)
+
+
+def _full_threshold(a1: float, a2: float, rho: float, x_th: float) -> float:
+    """x below which a pair is evaluated in full rather than split into suffix sum − remainder.
+
+    The split computes the "1" of P(a2) = 1 − Q(a2) (suffix sums) and the Q(a2) part
+    (per pair) with prefactors Γ(a2) c^m2/ā2 of two routes, equal to a few ulp δ; their
+    difference is amplified by A(x) = "1"-part / damage = ρ x^{-Δ} / (Q(a1) + ρ x^{-Δ} P(a2)),
+    which grows without bound as x → 0 (25 at DNV's x_th). Returns the largest x of a log
+    grid on (x_th, 100] with A(x) > 4, so the split costs ≤ 4 δ (~1e-14); DNV curves:
+    ≈ 1.3 for Rayleigh laws, ≈ 4.5 for exponential ones (measured by this function).
+    """
+    x = np.logspace(math.log10(x_th), 2.0, 400)
+    amp = rho * x ** -(a2 - a1) / (special.gammaincc(a1, x) + rho * x ** -(a2 - a1) * special.gammainc(a2, x))
+    big = np.flatnonzero(amp > 4.0)
+    return float(x[min(big[-1] + 1, x.size - 1)]) if big.size else x_th
 
 
 def _horner_into(coef, x, out):
@@ -184,16 +202,6 @@ def _horner_into(coef, x, out):
         out *= x
         out += c
     return out
-
-
-def _q_upper(plan: _Plan, x, u):
-    """Q(a1, x) by the finite sums (A&S 6.5.13; 6.5.22 with 6.5.21), new array; u = x^(1/h)."""
-    e = np.exp(-x)
-    q = _horner_into(plan.q_coef, x, np.empty_like(x))
-    if plan.frac == 0.5:
-        root = u if plan.h == 2.0 else np.sqrt(u)
-        return q * root * e + special.erfc(root)
-    return q * e
 
 
 class _Buffers:
@@ -279,7 +287,7 @@ def _conditions(moment_scale, shape_index, weights, n_shapes: int) -> _Condition
     order = np.lexsort((r, k))
     s, r, w, k = s[order], r[order], weights[keep][order], k[order]
     shapes, group, counts = np.unique(k, return_inverse=True, return_counts=True)
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]]).astype(np.intp)
+    starts = (np.cumsum(counts) - counts).astype(np.intp)
     rank = np.arange(k.size) - np.repeat(starts, counts)
     return _Conditions(s, r, w, shapes, counts, starts, rank, group.astype(np.intp), shapes.size == n_shapes)
 
@@ -322,9 +330,8 @@ class _Law:
             k = np.where(off, 1.0, k)
             a1 = np.where(off, 0.0, a1)
             a2 = a1 if same else np.where(off, 0.0, a2)
-        ln_k = np.log(k)
         if not plan.two_slope:  # one slope: Γ(a1)/ā1 Σ_k A K^m Σ_c w s^m
-            return (a1 * np.exp(sn.m * ln_k - sn.ln_a1)) @ self.g_m * plan.gamma_a1
+            return (a1 * np.exp(sn.m * np.log(k) - sn.ln_a1)) @ self.g_m * plan.gamma_a1
         if not plan.closed:
             return self._fallback(k, a1, a2)
         n_pts, n_cond = k.shape[0], cond.s.size
@@ -334,7 +341,7 @@ class _Law:
                         out=buf.u[:n].reshape(n_pts, n_cond)).ravel()
         mask = np.less(u, plan.u_cut, out=buf.mask[:n])
         sel = np.flatnonzero(mask)
-        n_small = None
+        n_full = None
         total = np.zeros(n_pts)
         if sel.size:
             ns = sel.size
@@ -348,34 +355,35 @@ class _Law:
                 aw *= cond.w
                 w2 = aw.ravel().take(sel)
             contrib, x, v = _remainder(plan, us, w1, w2, buf)
-            if x.min() < plan.x_th:
-                n_small = self._small_pairs(contrib, x, v, us, w1, w2, sel, k.shape)
-            bounds = np.searchsorted(sel, np.arange(n_pts + 1) * n_cond)
-            row = np.add.reduceat(contrib, np.minimum(bounds[:-1], ns - 1))
-            row[bounds[:-1] == bounds[1:]] = 0.0
-            total += row
-        # the "1" of P(a2) = 1 − Q(a2) of every pair not below x_th: shape term × suffix sums
-        b2 = a2 * np.exp(sn.m2 * ln_k - sn.ln_a2)
-        if n_small is None:
+            if x.min() < plan.x_full:
+                n_full = self._full_pairs(contrib, x, v, w1, w2, sel, k.shape)
+            bounds = np.searchsorted(sel, np.arange(n_pts + 1) * n_cond)  # rows of the selected pairs
+            filled = bounds[:-1] < bounds[1:]  # (reduceat sums from one start to the next)
+            total[filled] = np.add.reduceat(contrib, bounds[:-1][filled])
+        # the "1" of P(a2) = 1 − Q(a2) of every pair not evaluated in full: shape term × suffix
+        # sums, Γ(a2) c^m2/ā2 = Γ(a2) K2 (K/Δσ_sw)^m2 s^m2 (products, as the per-pair route)
+        b2 = _pow(k / sn.switch_range, plan.m2)
+        b2 *= a2
+        if n_full is None:
             dense = b2 @ self.suffix[:, 0]
         else:
-            dense = (b2 * self.suffix[np.arange(k.shape[1])[None, :], n_small]).sum(axis=1)
-        return total + plan.gamma_a2 * dense
+            dense = (b2 * self.suffix[np.arange(k.shape[1])[None, :], n_full]).sum(axis=1)
+        return total + plan.k2g * dense
 
-    def _small_pairs(self, contrib, x, v, us, w1, w2, sel, shape):
-        """Pairs with x < x_th (P(a2) ≪ 1): both branches in full, P(a2) from scipy, as in
-        spectral_methods._gamma_qp_sums; written into ``contrib``. Returns their count per
-        (point, used shape), which the suffix sums skip (they are the smallest u of a group)."""
+    def _full_pairs(self, contrib, x, v, w1, w2, sel, shape):
+        """Pairs with x < x_full: both branches in full with spectral_methods._gamma_qp (P(a2)
+        from scipy below x_th, 1 − Q(a2) above, exactly the per-condition evaluation), written
+        into ``contrib``. Returns their count per (point, used shape); the suffix sums skip
+        them (they are the smallest u, i.e. the first ranks, of their group)."""
         plan = self.plan
-        small = np.flatnonzero(x < plan.x_th)
-        xs, vs = x[small], v[small]
-        first = _pow(vs, plan.m) * _q_upper(plan, xs, us[small])  # F1 / (Γ(a1) K1)
-        second = special.gammainc(plan.a2, xs) * _pow(vs, plan.m2) * (plan.k2g / plan.k1g)
-        contrib[small] = w1[small] * first + w2[small] * second
-        p_idx, c_idx = np.divmod(sel[small], self.cond.s.size)
-        n_small = np.zeros(shape, dtype=np.intp)
-        np.add.at(n_small, (p_idx, self.cond.group[c_idx]), 1)
-        return n_small
+        full = np.flatnonzero(x < plan.x_full)
+        xs, vs = x[full], v[full]
+        q_upper, p_lower = _sm._gamma_qp(plan.a1, plan.a2, xs)
+        first = _pow(vs, plan.m) * q_upper  # F1 / (Γ(a1) K1)
+        second = _pow(vs, plan.m2) * p_lower * (plan.k2g / plan.k1g)
+        contrib[full] = w1[full] * first + w2[full] * second
+        p_idx, c_idx = np.divmod(sel[full], self.cond.s.size)
+        return np.bincount(p_idx * shape[1] + self.cond.group[c_idx], minlength=shape[0] * shape[1]).reshape(shape)
 
     def _fallback(self, k, a1, a2):
         """Laws without closed-form sums: the per-condition code on the expanded scales."""
