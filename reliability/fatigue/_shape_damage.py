@@ -43,9 +43,14 @@ Why it is fast (REFERENCES.md §3.2 for every formula):
   terms; erfc for half-integer a), integer powers as products. And only where it is not
   negligible: for x ≥ ``_negligible_x(a1, a2)`` (50 for DNV Rayleigh laws, 60 for
   exponential ones) Q(a1) = 0 and P(a2) = 1 exactly as in the per-condition code, so those
-  (point, condition) pairs cost one multiply and one compare. For x below the cancellation
-  threshold x_th of ``_gamma_qp`` (P ≪ 1) the pair is taken out of the suffix sum and its
-  P(a2, x) comes from scipy.special.gammainc, as in the per-condition code.
+  (point, condition) pairs cost one multiply and one compare (about 30-65 % of the pairs of
+  the issue-5 workload, depending on the law).
+* The split "1" − Q(a2) cancels as x → 0; pairs with x < x_full (:func:`_full_threshold`,
+  where the cancellation would amplify the few-ulp difference of the two prefactors more
+  than 4×; ≈ 0.65 for DNV Rayleigh laws, 2.4 for exponential ones) are evaluated in full by
+  :func:`~reliability.fatigue.spectral_methods._gamma_qp` itself (scipy's P(a2) below its
+  x_th, as the per-condition code) and left out of the suffix sums: they are the first
+  ranks of their group, as conditions are sorted by decreasing scale within each shape.
 * Any other curve (a not (half-)integer, e.g. m = 2.7): the law falls back to
   :func:`~reliability.fatigue.spectral_methods._weibull_terms` on the expanded scales (the
   per-condition code itself), still with the shape-level coefficients.
@@ -64,6 +69,16 @@ Differences from the per-condition functions, all below 1e-13 relative:
 * (point, condition) pairs within rounding of the cut-off x_cut or of x_th may fall on the
   other side (the neglected parts are < 1e-17, the cancellation < 25 ulp, of their damage).
 
+One exception to the 1e-13: Wirsching–Light at (or within ~1e-9 of) the exact narrow-band
+limit α2 = 1, where ε = √(1 − α2²) has an infinite slope: rescaled copies of the moments
+round α2 to 1 ± ulp, so the per-condition code's ε is ~1e-8 or 0 by chance; the kernel uses
+the shape's own ε. The two then differ by up to ~4e-8 relative (the reference's own noise).
+
+Measured (issue-5 workload: 10 000 points × 2364 conditions, 192 shapes, DNV D air, one
+thread): Dirlik 52, Tovo–Benasciutti 46, Wirsching–Light 27, narrowband 24 ns per (point,
+condition), vs ~190 ns for ``dirlik`` on the expanded moments; about 11 ns of Dirlik's 52 are
+scipy.special.erfc on the Rayleigh laws' non-negligible pairs. One-slope curves: < 10 ns.
+
 Warnings are raised like the per-condition functions' (same :class:`ShipStrengthWarning`
 texts) but counted per (point, shape) pair rather than per condition; only shapes used by a
 condition with moment_scale > 0 count. See docs/conventions.md.
@@ -80,13 +95,14 @@ from scipy import special
 
 from reliability.fatigue import spectral_methods as _sm
 from reliability.fatigue.sn_curves import SNCurve
-from seastates._validation import ShipStrengthWarning, as_float_array, check_choice, check_nonnegative
+from seastates._validation import ShipStrengthWarning, check_choice, check_nonnegative
 
 __all__ = ["weighted_damage_rate"]
 
-#: Elements (points × conditions) per sub-block of the per-condition work (speed only):
-#: 32768 doubles = 256 KiB per temporary, a dozen live ones fit the 2 MiB L2 of one core.
-_BLOCK = 32768
+#: (point, condition) pairs per sub-block of the per-pair work (speed only). Measured on the
+#: issue-5 workload (Dirlik, DNV D air): 16k 56, 32k 54, 64k 51, 128k 50, 256k 57 ns per pair;
+#: smaller blocks pay numpy's per-call overhead (~60 calls per law), larger ones leave cache.
+_BLOCK = 65536
 #: (point, shape) pairs per block of the shape-level work (rates, bandwidths, coefficients).
 _SHAPE_BLOCK = 65536
 _TWO_ROOT2 = 2.0 * math.sqrt(2.0)
@@ -207,7 +223,7 @@ def _horner_into(coef, x, out):
 class _Buffers:
     """Scratch arrays of one call, n elements each (allocated per call: the kernel is reentrant)."""
 
-    _NAMES = ("u", "x", "e", "q", "t", "v", "v2", "f")
+    _NAMES = ("u", "aw", "x", "e", "q", "t", "v", "v2", "f")
 
     def __init__(self, n: int):
         for name in self._NAMES:
@@ -336,7 +352,7 @@ class _Law:
             return self._fallback(k, a1, a2)
         n_pts, n_cond = k.shape[0], cond.s.size
         n = n_pts * n_cond
-        # per pair: u = Δσ_sw / c; the pairs with x < x_cut are evaluated, the others are 0
+        # per pair: u = Δσ_sw / c; the pairs with x < x_cut are evaluated, the others are 0.
         u = np.multiply(np.repeat(sn.switch_range / k, cond.counts, axis=1), cond.r,
                         out=buf.u[:n].reshape(n_pts, n_cond)).ravel()
         mask = np.less(u, plan.u_cut, out=buf.mask[:n])
@@ -344,15 +360,14 @@ class _Law:
         n_full = None
         total = np.zeros(n_pts)
         if sel.size:
-            ns = sel.size
             us = u.take(sel)
-            aw = np.repeat(a1 * plan.k1g, cond.counts, axis=1)  # Γ(a1) K1 A1 w_c per pair
-            aw *= cond.w
+            aw = np.multiply(np.repeat(a1 * plan.k1g, cond.counts, axis=1), cond.w,
+                             out=buf.aw[:n].reshape(n_pts, n_cond))  # Γ(a1) K1 A1 w_c per pair
             w1 = aw.ravel().take(sel)
             w2 = w1
             if not same:
-                aw = np.repeat(a2 * plan.k1g, cond.counts, axis=1)
-                aw *= cond.w
+                aw = np.multiply(np.repeat(a2 * plan.k1g, cond.counts, axis=1), cond.w,
+                                 out=buf.aw[:n].reshape(n_pts, n_cond))
                 w2 = aw.ravel().take(sel)
             contrib, x, v = _remainder(plan, us, w1, w2, buf)
             if x.min() < plan.x_full:
@@ -414,16 +429,25 @@ def _method_laws(method: str, p: _sm.SpectralParameters, sn: SNCurve):
         a2 = p.nu0 * _sm._wl_lambda(sn.m2, eps) if sn.two_slope else a1
         return [(2.0, _TWO_ROOT2 * sigma, a1, a2)], 0
     broad = p.active & ~p.narrow
+    all_broad = bool(broad.all())  # the usual case: no masking passes
     if method == "dirlik":  # Dirlik (1985): exponential (D1, Q) + Rayleigh (D2, R) + Rayleigh (D3)
-        d1, d2, d3, q, r = _sm._dirlik_coefficients(p, broad)
-        flagged = broad & ((d2 < 0) | (d3 < 0) | ~(q > 0))
-        q_ok = broad & (q > 0)
-        exp_rate = np.where(q_ok, p.nu_p * d1, 0.0)
-        d2_rate = np.where(broad, p.nu_p * d2, 0.0)
-        d3_rate = np.where(broad, p.nu_p * d3, np.where(p.narrow, p.nu0, 0.0))  # narrow-band limit at ν0
+        d1, d2, d3, q, r = _sm._dirlik_coefficients(p, True if all_broad else broad)
+        flagged = (d2 < 0) | (d3 < 0) | ~(q > 0)
+        q_ok = q > 0
+        if all_broad and bool(q_ok.all()):
+            exp_rate, exp_scale = p.nu_p * d1, q
+            d2_rate, d3_rate, r_abs = p.nu_p * d2, p.nu_p * d3, np.abs(r)
+        else:
+            flagged &= broad
+            q_ok &= broad
+            exp_rate, exp_scale = np.where(q_ok, p.nu_p * d1, 0.0), np.where(q_ok, q, 0.0)
+            d2_rate, r_abs = np.where(broad, p.nu_p * d2, 0.0), np.abs(np.where(broad, r, 0.0))
+            d3_rate = np.where(broad, p.nu_p * d3, np.where(p.narrow, p.nu0, 0.0))  # narrow-band limit at ν0
+        exp_scale *= 2.0 * sigma
+        r_abs *= _TWO_ROOT2 * sigma
         laws = [
-            (1.0, 2.0 * sigma * np.where(q_ok, q, 0.0), exp_rate, exp_rate),
-            (2.0, _TWO_ROOT2 * sigma * np.abs(np.where(broad, r, 0.0)), d2_rate, d2_rate),
+            (1.0, exp_scale, exp_rate, exp_rate),
+            (2.0, r_abs, d2_rate, d2_rate),
             (2.0, _TWO_ROOT2 * sigma, d3_rate, d3_rate),
         ]
         return laws, flagged
