@@ -2,16 +2,20 @@
 
 Workload (issue 5, last "Done when" bullet): ``--points`` stress points (default 10 000)
 × all non-zero IACS Rec. 34 cells (197, ``seastates.scatter.iacs_rec34().cells()``)
-× 12 headings (every 30°) × 200 absolute wave frequencies, one ship speed:
+× 12 headings (every 30°) × 200 absolute wave frequencies, one ship speed — moments of
+orders 0, 1, 2, 4 in short-crested seas (cos² spreading, 6 bins over ±90°) of the
+Bretschneider (ITTC, Hs–Tz) spectra of the cells, the 1e-8 value per point over the
+197 × 12 = 2364 conditions (Rec. 34 cell probability × 1/12 per heading), and the 20-year
+Dirlik damage with the two-slope DNV-RP-C203 D curve in air — run as one call of
+``reliability.longterm_points.long_term_points``: spectrum shapes (the 197 Bretschneider
+spectra are Hs² times 16 Tz shapes), blocks of points, the design values and the damage in
+worker threads (see that module). Also printed, from the same run:
 
-1. **moments** — ``reliability.spectral.response_moments`` of orders 0, 1, 2, 4 in
-   short-crested seas (cos² spreading, 6 bins over ±90°), Bretschneider (ITTC, Hs–Tz)
-   spectra of the cells;
-2. **1e-8 values** — ``reliability.longterm.value_at_probability(1e-8, …)`` per point over
-   the 197 × 12 = 2364 conditions, weights = Rec. 34 cell probability × 1/12 per heading
-   (``reliability.longterm.condition_weights``);
-3. **Dirlik damage** — ``reliability.fatigue.dirlik`` with the two-slope DNV-RP-C203 D
-   curve in air, per condition, summed with the condition weights into a 20-year damage.
+* the same call with ``group_shapes=False`` (moments of all 197 spectra: the general path
+  for spectra that are not scaled copies of each other) and with one worker thread;
+* the unfused chain (``response_moments`` on all cells, then ``value_at_probability`` and
+  ``dirlik`` on every condition's moments in memory) on the first 200 points, its stage
+  times scaled to all points, and the largest relative difference of the results to it.
 
 The RAOs are synthetic but physical (generated vectorised in :func:`synthetic_raos`): a
 hull-girder stress RAO per unit wave amplitude at each point p,
@@ -29,10 +33,12 @@ than the 200-point grid spacing, so the peak-resolution check of ``response_mome
 The same run times the machine's bound: bare matrix products with the same floating-point
 work as the moments (``S @ A``: (197 × 200) @ (200 × points·12·4), and the batched
 (200 × points × 12) @ (200 × 12 × 12·4) heading product), on random arrays of those shapes.
-The target is (whole workload) / (bound) ≤ 3. Peak memory is the process's peak resident
-set size, ``resource.getrusage(RUSAGE_SELF).ru_maxrss`` (whole process, including the RAO
-input and the Python interpreter), read right after the three stages (before the bound's
-own arrays exist), target ≤ 2 GiB.
+The target is (whole workload) / (bound) ≤ 3; the bound is that of the moments of all 197
+spectra (the issue's definition), although the grouped pipeline does less work. Times are
+the best of ``--repeat`` runs (3), like the bound's. Peak memory is the process's peak
+resident set size, ``resource.getrusage(RUSAGE_SELF).ru_maxrss`` (whole process, including
+the 384 MB RAO input and the Python interpreter), read right after the pipeline runs
+(before the other runs' and the bound's arrays exist), target ≤ 2 GiB.
 
 Finally the per-spectrum Dirlik speed-up over FLife (ladisk/FLife, a test-only library) on
 identical spectra with a one-slope curve (FLife supports one slope only; its curve is
@@ -42,7 +48,7 @@ matrix product + one vectorised ``dirlik`` call; FLife = ``SpectralData`` + ``Di
 
 Usage::
 
-    python benchmarks/longterm.py [--points N] [--quick]
+    python benchmarks/longterm.py [--points N] [--repeat R] [--quick]
 
 No timing assertions anywhere (the lead's CI only prints); ``--quick`` is a small smoke run
 (used by tests/reliability/test_benchmark_longterm_smoke.py).
@@ -60,8 +66,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _timing import best_of  # noqa: E402
 
 from reliability.fatigue import SNCurve, dirlik  # noqa: E402
+from reliability.longterm_points import long_term_points  # noqa: E402
 from reliability.longterm import SECONDS_PER_YEAR, condition_weights, value_at_probability  # noqa: E402
 from reliability.spectral import response_moments  # noqa: E402
 from seastates import scatter, spectra, spreading  # noqa: E402
@@ -133,16 +143,14 @@ def _timed(f):
     return out, time.perf_counter() - t0
 
 
-def _best(f, repeat: int) -> float:
-    return min(_timed(f)[1] for _ in range(repeat))
-
-
 def bare_matmul_bound(n_points: int, n_cells: int, *, repeat: int = 3, seed: int = 1) -> float:
     """Best time [s] of bare matrix products with the floating-point work of the moments.
 
     ``S @ A`` with S (n_cells × n_omega) and A (n_omega × n_points·n_heading·4), in column
     blocks written into one preallocated output (as the real kernel chunks over points),
     plus the batched heading product (n_omega × n_points × 12) @ (n_omega × 12 × 12·4).
+    This is the moments of every cell computed independently (197 spectra), the issue's
+    definition of the machine's bound; the pipeline does less work (16 spectrum shapes).
     """
     rng = np.random.default_rng(seed)
     nbk = N_HEADINGS * len(ORDERS)
@@ -160,35 +168,50 @@ def bare_matmul_bound(n_points: int, n_cells: int, *, repeat: int = 3, seed: int
             np.matmul(p[:, :nc], kk, out=tmp[:, :nc])
             np.matmul(s, a[:, : nc * nbk], out=out[:, c0 * nbk:(c0 + nc) * nbk])
 
-    return _best(run, repeat)
+    return best_of(run, repeat)
 
 
-def run_workload(n_points: int, *, seed: int = 0) -> dict:
-    """Run the three stages once; return times [s], results and counts."""
+def workload_inputs(n_points: int, *, seed: int = 0) -> dict:
+    """RAOs, grids, Rec. 34 cells and their spectra of the reference workload."""
     omega = np.linspace(*OMEGA_RANGE, N_OMEGA)
     headings = np.arange(N_HEADINGS) * (2 * np.pi / N_HEADINGS)
     cells = scatter.iacs_rec34().cells()
     keep = cells.probability > 0
     hs, tz, p_cell = cells.hs[keep], cells.tz[keep], cells.probability[keep]
-    s_wave = spectra.bretschneider(omega, hs, tz)  # (n_cells, n_omega)
-    spread = spreading.discretize("cosn", param=2, n=6)
-    raos = synthetic_raos(n_points, omega, headings, speed=SPEED, seed=seed)
-    weights = condition_weights(cell_probability=p_cell, n_headings=N_HEADINGS).ravel()  # (n_cond,)
-    sn = SNCurve.dnv("D", "air")
-    out = {"n_cells": hs.size, "n_conditions": weights.size}
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", ShipStrengthWarning)
-        mom, out["t_moments"] = _timed(lambda: response_moments(
-            raos, omega, s_wave, spread, SPEED, headings=headings, orders=ORDERS))
-        m = mom.m.reshape(n_points, hs.size * N_HEADINGS, len(ORDERS))  # (points, conditions, order)
-        del raos, mom
-        m0, m1, m2, m4 = (m[..., i] for i in range(len(ORDERS)))
-        out["x"], out["t_values"] = _timed(lambda: value_at_probability(PROBABILITY, m0, m2, weights))
-        rate, out["t_dirlik"] = _timed(lambda: dirlik(m0, m1, m2, m4, sn=sn, duration=1.0))
+    return {
+        "omega": omega, "headings": headings, "hs": hs, "tz": tz, "p_cell": p_cell,
+        "s_wave": spectra.bretschneider(omega, hs, tz),  # (n_cells, n_omega)
+        "spread": spreading.discretize("cosn", param=2, n=6),
+        "raos": synthetic_raos(n_points, omega, headings, speed=SPEED, seed=seed),  # (points, 1, 12, 200)
+        "sn": SNCurve.dnv("D", "air"),
+    }
+
+
+def run_pipeline(inp: dict, *, group_shapes: bool = True, workers: int | None = None):
+    """The whole workload by ``reliability.longterm_points.long_term_points``: (result, time [s])."""
+    return _timed(lambda: long_term_points(
+        inp["raos"], inp["omega"], inp["s_wave"], inp["spread"], SPEED, cell_probability=inp["p_cell"],
+        headings=inp["headings"], probability=PROBABILITY, sn=inp["sn"], method="dirlik", design_life_years=YEARS,
+        group_shapes=group_shapes, workers=workers))
+
+
+def run_unfused(inp: dict, n_points: int) -> dict:
+    """The three stages one after the other on the first ``n_points`` points (the oracle).
+
+    ``response_moments`` on all 197 cell spectra (every condition's moments in memory),
+    ``value_at_probability`` and ``dirlik`` on them, each timed.
+    """
+    raos = inp["raos"][:n_points]
+    weights = condition_weights(cell_probability=inp["p_cell"], n_headings=N_HEADINGS).ravel()
+    out = {}
+    mom, out["t_moments"] = _timed(lambda: response_moments(
+        raos, inp["omega"], inp["s_wave"], inp["spread"], SPEED, headings=inp["headings"], orders=ORDERS))
+    m = mom.m.reshape(n_points, weights.size, len(ORDERS))
+    del mom
+    m0, m1, m2, m4 = (m[..., i] for i in range(len(ORDERS)))
+    out["x"], out["t_values"] = _timed(lambda: value_at_probability(PROBABILITY, m0, m2, weights))
+    rate, out["t_dirlik"] = _timed(lambda: dirlik(m0, m1, m2, m4, sn=inp["sn"], duration=1.0))
     out["damage"] = (rate @ weights) * YEARS * SECONDS_PER_YEAR
-    out["warnings"] = [str(w.message)[:120] for w in caught]
-    out["m"] = m
-    out["weights"] = weights
     return out
 
 
@@ -226,8 +249,8 @@ def flife_comparison(n_spectra: int, *, seed: int = 2, repeat: int = 3) -> dict 
         return d
 
     d_ours, d_theirs = ours(), theirs()
-    t_ours = _best(ours, repeat) / n_spectra
-    t_theirs = _best(theirs, 1) / n_spectra
+    t_ours = best_of(ours, repeat) / n_spectra
+    t_theirs = best_of(theirs, 1) / n_spectra
     rel = float(np.max(np.abs(d_ours / d_theirs - 1.0)))
     return {"t_ours": t_ours, "t_flife": t_theirs, "speedup": t_theirs / t_ours, "max_rel": rel,
             "n_spectra": n_spectra}
@@ -242,35 +265,56 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=10_000, help="number of stress points (default 10000)")
     parser.add_argument("--quick", action="store_true", help="small smoke run (200 points, 100 spectra)")
+    parser.add_argument("--repeat", type=int, default=3, help="runs of each timed workload; the best is reported")
     args = parser.parse_args(argv)
     n_points = 200 if args.quick else args.points
     if n_points < 1:
         parser.error(f"--points must be >= 1, got {n_points}")
+    if args.repeat < 1:
+        parser.error(f"--repeat must be >= 1, got {args.repeat}")
+    repeat = 2 if args.quick else args.repeat
     n_spectra = 100 if args.quick else 1000
+    n_check = min(n_points, 200)  # points re-computed by the unfused chain (the oracle)
 
-    res = run_workload(n_points)
-    # peak of the workload itself, read before the bound's own arrays are allocated
-    peak_gib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 2**30  # ru_maxrss in KiB (Linux)
-    del res["m"]  # the moments (points x conditions x 4) are not needed any more
-    t_work = res["t_moments"] + res["t_values"] + res["t_dirlik"]
-    t_bound = bare_matmul_bound(n_points, res["n_cells"], repeat=2 if args.quick else 3)
-    cmp = flife_comparison(n_spectra, repeat=2 if args.quick else 3)
+    inp = workload_inputs(n_points)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ShipStrengthWarning)
+        res, t_first = run_pipeline(inp)
+        times = [t_first] + [run_pipeline(inp)[1] for _ in range(repeat - 1)]
+        # peak of the workload itself, read before the other runs' and the bound's arrays exist
+        peak_gib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 2**30  # ru_maxrss in KiB (Linux)
+        t_general = min(run_pipeline(inp, group_shapes=False)[1] for _ in range(repeat))
+        t_serial = min(run_pipeline(inp, workers=1)[1] for _ in range(repeat))
+        ref = run_unfused(inp, n_check)
+    n_cells, n_cond = inp["hs"].size, res.n_conditions
+    t_work = min(times)
+    t_bound = bare_matmul_bound(n_points, n_cells, repeat=repeat)
+    cmp = flife_comparison(n_spectra, repeat=repeat)
+    scale_unfused = n_points / n_check
+    t_unfused = sum(ref[k] for k in ("t_moments", "t_values", "t_dirlik")) * scale_unfused
+    rel_x = float(np.max(np.abs(res.design_value[:n_check, 0] / ref["x"] - 1.0)))
+    rel_d = float(np.max(np.abs(res.damage[:n_check, 0] / ref["damage"] - 1.0)))
 
-    print(f"issue 5 reference workload: {n_points} stress points x {res['n_cells']} IACS Rec. 34 cells x "
-          f"{N_HEADINGS} headings x {N_OMEGA} frequencies ({res['n_conditions']} conditions per point)")
-    print(f"{'line':<44}{'value':>14}  {'target':<12}verdict")
+    print(f"issue 5 reference workload: {n_points} stress points x {n_cells} IACS Rec. 34 cells x "
+          f"{N_HEADINGS} headings x {N_OMEGA} frequencies ({n_cond} conditions per point)")
+    print(f"moments, 1e-8 values and Dirlik damage (DNV D air two-slope) by long_term_points: "
+          f"{res.shapes.shapes.shape[0]} spectrum shapes, {res.n_shapes} shape moments per point; "
+          f"best of {repeat} runs")
+    print(f"{'line':<52}{'value':>12}  {'target':<12}verdict")
     rows = [
-        ("moments (response_moments) [s]", f"{res['t_moments']:.3f}", "", ""),
-        ("1e-8 values (value_at_probability) [s]", f"{res['t_values']:.3f}", "", ""),
-        ("Dirlik damage, DNV D air two-slope [s]", f"{res['t_dirlik']:.3f}", "", ""),
         ("whole workload [s]", f"{t_work:.3f}", "", ""),
+        ("whole workload, first run [s]", f"{t_first:.3f}", "", ""),
+        ("whole workload, 1 worker thread [s]", f"{t_serial:.3f}", "", ""),
+        ("whole workload, no shape grouping [s]", f"{t_general:.3f}", "", ""),
+        (f"unfused stages (x{scale_unfused:g} from {n_check} points) [s]", f"{t_unfused:.3f}", "", ""),
         ("bare matmul, moments' flops [s]", f"{t_bound:.3f}", "", ""),
-        ("ratio moments / bare matmul", f"{res['t_moments'] / t_bound:.2f}", f"<= {TARGET_RATIO:g}",
-         _verdict(res["t_moments"] / t_bound <= TARGET_RATIO)),
         ("ratio whole workload / bare matmul", f"{t_work / t_bound:.2f}", f"<= {TARGET_RATIO:g}",
          _verdict(t_work / t_bound <= TARGET_RATIO)),
+        ("ratio no shape grouping / bare matmul", f"{t_general / t_bound:.2f}", "", ""),
         ("peak memory, ru_maxrss [GiB]", f"{peak_gib:.2f}", f"<= {TARGET_MEMORY_GIB:g}",
          _verdict(peak_gib <= TARGET_MEMORY_GIB)),
+        ("max rel. difference to the unfused chain, 1e-8", f"{rel_x:.2e}", "", ""),
+        ("max rel. difference to the unfused chain, damage", f"{rel_d:.2e}", "", ""),
     ]
     if cmp is None:
         print("FLife is not installed (test-only oracle: pip install FLife); Dirlik speed-up not measured")
@@ -284,12 +328,14 @@ def main(argv: list[str] | None = None) -> int:
              _verdict(cmp["max_rel"] <= TARGET_RTOL)),
         ]
     for name, value, target, verdict in rows:
-        print(f"{name:<44}{value:>14}  {target:<12}{verdict}")
-    x, dmg = res["x"], res["damage"]
+        print(f"{name:<52}{value:>12}  {target:<12}{verdict}")
+    print("unfused stages on the check points [s]: " + ", ".join(
+        f"{k[2:]} {ref[k]:.3f}" for k in ("t_moments", "t_values", "t_dirlik")))
+    x, dmg = res.design_value[:, 0], res.damage[:, 0]
     print(f"results: 1e-8 stress median {np.median(x) / 1e6:.1f} MPa (range {x.min() / 1e6:.1f}-{x.max() / 1e6:.1f}); "
           f"{YEARS:g}-year Dirlik damage median {np.median(dmg):.3g} (range {dmg.min():.3g}-{dmg.max():.3g})")
-    print(f"warnings during the workload: {len(res['warnings'])}" + (f" (first: {res['warnings'][0]})"
-                                                                     if res["warnings"] else ""))
+    messages = [str(w.message)[:120] for w in caught]
+    print(f"warnings during the workload: {len(messages)}" + (f" (first: {messages[0]})" if messages else ""))
     return 0
 
 

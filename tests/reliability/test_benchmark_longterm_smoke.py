@@ -38,18 +38,19 @@ def test_quick_run_prints_the_table(capsys):
     assert bench.main(["--quick"]) == 0
     out = capsys.readouterr().out
     assert "200 stress points x 197 IACS Rec. 34 cells x 12 headings x 200 frequencies (2364 conditions" in out
-    for label in ("moments (response_moments) [s]", "1e-8 values (value_at_probability) [s]",
-                  "Dirlik damage, DNV D air two-slope [s]", "whole workload [s]", "bare matmul, moments' flops [s]"):
+    for label in ("whole workload [s]", "whole workload, first run [s]", "whole workload, 1 worker thread [s]",
+                  "whole workload, no shape grouping [s]", "bare matmul, moments' flops [s]"):
         assert _value(out, label) > 0.0
     # every target line carries a verdict
-    for label in ("ratio moments / bare matmul", "ratio whole workload / bare matmul", "peak memory, ru_maxrss [GiB]",
+    for label in ("ratio whole workload / bare matmul", "peak memory, ru_maxrss [GiB]",
                   "Dirlik speed-up over FLife", "Dirlik max relative difference vs FLife"):
         line = next(ln for ln in out.splitlines() if ln.startswith(label))
         assert line.rstrip().endswith(("target met", "target missed")), line
-    # whole = sum of the three stages (printed to 1 ms each: 3 roundings of 0.5 ms)
-    stages = sum(_value(out, lab) for lab in ("moments (response_moments) [s]", "1e-8 values (value_at_probability) [s]",
-                                              "Dirlik damage, DNV D air two-slope [s]"))
-    assert _value(out, "whole workload [s]") == pytest.approx(stages, abs=2e-3)
+    # the streamed, grouped pipeline equals the unfused chain (every condition's moments in
+    # memory) on the check points: 1e-12 shape tolerance + round-off of other summation orders
+    assert _value(out, "max rel. difference to the unfused chain, 1e-8") <= 1e-10
+    assert _value(out, "max rel. difference to the unfused chain, damage") <= 1e-10
+    assert "16 spectrum shapes, 192 shape moments per point" in out
     # Machine-independent numbers: Dirlik equals FLife's closed form on identical spectra to 1e-9
     # (issue 5 target; same formula, same trapezoidal moments: observed ~1e-14).
     assert _value(out, "Dirlik max relative difference vs FLife") <= 1e-9

@@ -1,0 +1,421 @@
+"""Long-term design values and fatigue damage of many stress points, streamed and threaded.
+
+:func:`long_term_points` runs the whole statistical chain of the seed (sections 3b-3c)
+for thousands of points at once — RAOs → encounter-frequency moments in short-crested
+seas → the zero-crossing-weighted long-term value at a probability per cycle (1e-8 by
+default) → long-term spectral fatigue damage — without ever holding the moments of every
+(point, cell, heading, speed) condition in memory:
+
+1. **Spectrum shapes.** The wave spectra of a scatter diagram are usually scaled copies
+   of a few shapes: every two-parameter spectrum (Pierson–Moskowitz/Bretschneider,
+   JONSWAP with a fixed γ) is S(ω; Hs, T) = Hs² f(ω; T), so the 197 cells of IACS Rec. 34
+   have 16 shapes (one per Tz column). :func:`spectrum_shapes` finds them
+   (entrywise, to a relative tolerance ``shape_rtol`` = 1e-12): S_c = a_c f_{j(c)}. The
+   moments are linear in S, so m_k(c) = a_c m_k(f_{j(c)}) to the same relative tolerance
+   (every term of the quadrature is non-negative), and the moments are computed once per
+   (point, shape, mean heading, speed) by :func:`reliability.spectral.response_moments`.
+   The bandwidth parameters α1, α2 and the rates ν0, ν_p are scale invariant, hence
+   properties of the shape; only σ = √m0 changes from cell to cell. Spectra that are not
+   scaled copies of each other are simply their own shapes (nothing is approximated).
+2. **Streaming.** Points are processed in blocks (``block_points``): the moments of one
+   block (BLAS, all cores), then the block's design values
+   (:func:`reliability.longterm.value_at_probability_scaled`) and damage
+   (:func:`reliability.fatigue._shape_damage.weighted_damage_rate`) in ``workers``
+   threads on sub-blocks (numpy and scipy.special ufuncs release the GIL). Memory is
+   bounded by the block, whatever the number of points.
+
+The results equal :func:`reliability.longterm.long_term` and
+:func:`reliability.fatigue.long_term_damage` on the full per-condition moments (tested to
+1e-10 relative: the shape tolerance and round-off), and ``benchmarks/longterm.py`` times
+the issue-5 reference workload with it.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from seastates._validation import check_choice, check_finite, check_nonnegative, check_positive
+
+from reliability import longterm
+from reliability.fatigue import METHODS, SNCurve
+from reliability.fatigue._shape_damage import weighted_damage_rate
+from reliability.spectral import _unpack_rao, response_moments
+
+__all__ = ["LongTermPoints", "SpectrumShapes", "long_term_points", "spectrum_shapes"]
+
+#: Moment orders the chain needs: m0, m2 (design values), m1, m4 (Dirlik, TB).
+_ORDERS = (0, 1, 2, 4)
+#: Relative floor of the entrywise shape check (:func:`spectrum_shapes`).
+_FLOOR = 1e-100
+#: Default bound [bytes] on one block's shape moments (points × shapes × headings × speeds
+#: × 4 × 8 B): below glibc's largest mmap threshold (32 MiB), so the block buffers are
+#: recycled by the allocator instead of page-faulted in afresh for every block.
+_BLOCK_BYTES = 16 * 2**20
+
+
+# ----------------------------------------------------------------------------- shapes
+@dataclass(frozen=True)
+class SpectrumShapes:
+    """Wave spectra as scaled copies of shapes: ``spectra[c] = scale[c] * shapes[index[c]]``.
+
+    Attributes
+    ----------
+    shapes : ndarray, shape (n_shapes, n_omega)
+        Distinct spectrum shapes, each normalised to a maximum of 1 (all-zero rows stay 0).
+    scale : ndarray, shape (n_spectra,)
+        a_c = max_ω S_c(ω) [m²·s/rad] (0 for an all-zero spectrum).
+    index : ndarray of int, shape (n_spectra,)
+        Shape of each spectrum.
+    rtol : float
+        Entrywise relative tolerance met: |S_c − a_c f_j| ≤ rtol · max(S_c, 1e-100 a_c).
+    """
+
+    shapes: np.ndarray
+    scale: np.ndarray
+    index: np.ndarray
+    rtol: float
+
+
+def spectrum_shapes(spectra, *, rtol: float = 1e-12) -> SpectrumShapes:
+    """Group wave spectra that are positive multiples of each other (to ``rtol``, entrywise).
+
+    Each row is normalised by its maximum; rows whose normalised values agree when rounded
+    3 digits coarser than ``rtol`` are candidates for one shape, and every member is then checked
+    against its shape entrywise, |S_c − a_c f_j| ≤ rtol · max(S_c, 1e-100 a_c) (so every
+    moment of a member equals a_c times the shape's moment to ``rtol`` relative — all
+    quadrature terms are non-negative — apart from spectrum values below 1e-100 of the
+    peak, in the underflowing tails, whose share of any moment is below 1e-100 unless
+    |H|²|ωe|^k is 1e88 times larger there than at the spectral peak). Members that fail the check become shapes of their own, so the
+    grouping is never an approximation beyond ``rtol``; it may only miss a saving.
+
+    Parameters
+    ----------
+    spectra : array_like, shape (n_spectra, n_omega)
+        One-sided wave spectra [m²·s/rad], ≥ 0.
+    rtol : float
+        Entrywise relative tolerance, in (0, 1e-6] (default 1e-12).
+
+    Returns
+    -------
+    SpectrumShapes
+    """
+    s = check_nonnegative("spectra", spectra, "m^2 s/rad")
+    if s.ndim != 2:
+        raise ValueError(f"spectra must have shape (n_spectra, n_omega), got shape {s.shape}")
+    rtol = float(check_positive("rtol", rtol))
+    if rtol > 1e-6:
+        raise ValueError(f"rtol must be in (0, 1e-6] (a grouping tolerance, not an approximation), got {rtol:.6g}")
+    scale = s.max(axis=1) if s.shape[1] else np.zeros(s.shape[0])
+    norm = np.divide(s, scale[:, None], out=np.zeros_like(s), where=scale[:, None] > 0)
+    # candidate key: the normalised values rounded 3 digits coarser than rtol (9 digits at
+    # 1e-12), so that rows equal to rtol nearly always share it; the check below decides
+    key = np.round(norm, max(0, int(np.floor(-np.log10(rtol))) - 3))
+    _, first, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    rep = first[inverse]  # representative spectrum of each candidate group
+    # entries below 1e-100 of the row's peak (down to exp() underflow in the tails, where
+    # subnormals have no relative precision) are held to rtol of that floor instead
+    floor = _FLOOR * scale[:, None]
+    ok = np.all(np.abs(s - scale[:, None] * norm[rep]) <= rtol * np.maximum(s, floor), axis=1)
+    # members that fail the entrywise check get shapes of their own (never approximated)
+    shape_rows = np.unique(np.concatenate([first, np.flatnonzero(~ok)]))
+    owner = np.where(ok, rep, np.arange(s.shape[0]))
+    index = np.searchsorted(shape_rows, owner)
+    return SpectrumShapes(shapes=norm[shape_rows], scale=scale, index=index.astype(np.intp), rtol=rtol)
+
+
+def _identity_shapes(spectra) -> SpectrumShapes:
+    """Every spectrum its own shape (scale 1): the ungrouped path of :func:`long_term_points`."""
+    s = check_nonnegative("wave_spectra", spectra, "m^2 s/rad")
+    if s.ndim != 2:
+        raise ValueError(f"wave_spectra must have shape (n_cells, n_omega), got shape {s.shape}")
+    return SpectrumShapes(shapes=s, scale=np.ones(s.shape[0]), index=np.arange(s.shape[0]), rtol=0.0)
+
+
+# ----------------------------------------------------------------------------- result
+@dataclass(frozen=True)
+class LongTermPoints:
+    """Long-term results of many responses (stress points), from :func:`long_term_points`.
+
+    Attributes
+    ----------
+    design_value : ndarray, shape (...)
+        Level with long-term exceedance probability ``probability`` per cycle (response
+        unit, e.g. Pa), one per response (the RAOs' leading axes).
+    probability : float
+        Probability per cycle of ``design_value``.
+    damage : ndarray, shape (...) or None
+        Expected Miner damage in the design life (× fraction at sea, SCF² on the moments);
+        None when no S-N curve was given.
+    utilisation : ndarray or None
+        DFF × damage (≤ 1 passes).
+    life_years : ndarray or None
+        Fatigue life [years] = design life / damage (inf where the damage is 0).
+    method : str or None
+        Spectral fatigue method (:data:`reliability.fatigue.METHODS`).
+    names, units : tuple of str
+        Response names and units (of the last RAO leading axis).
+    n_shapes, n_conditions : int
+        Spectrum shapes × mean headings × speeds per point, and conditions (cells × mean
+        headings × speeds) per point.
+    weights : ndarray, shape (n_cells, n_mean, n_speed)
+        Condition probabilities (:func:`reliability.longterm.condition_weights`).
+    shapes : SpectrumShapes
+        The spectrum grouping used.
+    shape_moments : ndarray, shape (..., n_shapes, n_mean, n_speed, 4) or None
+        Moments m0, m1, m2, m4 of the unit shapes (``keep_moments=True`` only); condition
+        (c, b, u) has ``shapes.scale[c] * shape_moments[..., shapes.index[c], b, u, :]``,
+        see :meth:`condition_moments`.
+    """
+
+    design_value: np.ndarray
+    probability: float
+    damage: np.ndarray | None
+    utilisation: np.ndarray | None
+    life_years: np.ndarray | None
+    method: str | None
+    names: tuple
+    units: tuple
+    n_shapes: int
+    n_conditions: int
+    weights: np.ndarray
+    shapes: SpectrumShapes
+    shape_moments: np.ndarray | None
+
+    def condition_moments(self, point=()) -> np.ndarray:
+        """Moments m0, m1, m2, m4 of every condition of one response, (n_cells, n_mean, n_speed, 4).
+
+        ``point`` indexes the leading axes of :attr:`design_value`. Needs
+        ``keep_moments=True`` (the moments of every condition are otherwise never stored).
+        """
+        if self.shape_moments is None:
+            raise ValueError("condition_moments needs long_term_points(..., keep_moments=True), got keep_moments=False")
+        m = self.shape_moments[point]
+        if m.ndim != 4:
+            raise ValueError(f"point must index one response of shape {self.design_value.shape}, got {point!r}")
+        return self.shapes.scale[:, None, None, None] * m[self.shapes.index]
+
+
+# ----------------------------------------------------------------------------- pipeline
+def _default_workers() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def long_term_points(
+    raos: Any,
+    omega: Any,
+    wave_spectra: Any,
+    spreading: Any,
+    speed: Any,
+    *,
+    cell_probability: Any,
+    headings: Any = None,
+    mean_headings: Any = None,
+    heading_probability: Any = None,
+    speed_probability: Any = None,
+    speed_reduction: Callable | tuple | None = None,
+    hs: Any = None,
+    probability: float = 1e-8,
+    sn: SNCurve | None = None,
+    method: str = "dirlik",
+    design_life_years: float = 20.0,
+    fraction_at_sea: float = 1.0,
+    scf: float = 1.0,
+    dff: float = 1.0,
+    depth: float = np.inf,
+    peak_check: str = "warn",
+    peak_rtol: float = 1e-3,
+    shape_rtol: float = 1e-12,
+    group_shapes: bool = True,
+    workers: int | None = None,
+    block_points: int | None = None,
+    keep_moments: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+) -> LongTermPoints:
+    """Long-term design value and fatigue damage of every response, streamed over points.
+
+    Equivalent to ``response_moments`` → :func:`reliability.longterm.long_term` (design
+    value) and :func:`reliability.fatigue.long_term_damage` (damage) on the moments of
+    every (cell, mean heading, speed) condition, computed by spectrum shapes and point
+    blocks (module docstring) so that time and memory stay small for many points.
+
+    Parameters
+    ----------
+    raos : RAOSet-like or complex array, shape (..., n_response, n_heading, n_omega), or a sequence of them
+        Stress (or any response) RAOs per unit wave amplitude, as for
+        :func:`reliability.spectral.response_moments` (one per speed or one for all).
+    omega : array_like, shape (n_omega,) or None
+        Absolute wave frequencies [rad/s] (None: taken from ``raos``).
+    wave_spectra : array_like, shape (n_cells, n_omega)
+        One-sided wave spectrum of every scatter cell [m²·s/rad].
+    spreading : (angles, weights) or None
+        Directional spreading (``seastates.spreading.discretize``); None: long-crested.
+    speed : float or array_like, shape (n_speed,)
+        Ship speed(s) [m/s], strictly increasing when several.
+    cell_probability : array_like, shape (n_cells,)
+        Probability of every cell, summing to 1.
+    headings, mean_headings
+        RAO headings and mean wave headings [rad] (``response_moments``).
+    heading_probability, speed_probability, speed_reduction, hs
+        Operating profile (:func:`reliability.longterm.condition_weights`; ``hs`` [m] per
+        cell, needed with ``speed_reduction``).
+    probability : float
+        Probability per cycle of the design value, in (0, 1) (default 1e-8, IACS Rec. 34).
+    sn : SNCurve, optional
+        S-N curve of the fatigue damage (stress in Pa in the RAOs); None: no damage.
+    method : str
+        Spectral fatigue method, one of :data:`reliability.fatigue.METHODS`.
+    design_life_years, fraction_at_sea, scf, dff
+        As in :func:`reliability.fatigue.long_term_damage`.
+    depth, peak_check, peak_rtol
+        As in :func:`reliability.spectral.response_moments`.
+    shape_rtol : float
+        Tolerance of the spectrum grouping (:func:`spectrum_shapes`).
+    group_shapes : bool
+        Group the spectra into shapes (default); False computes the moments of every
+        spectrum (the general path: same results, more work when spectra are scaled copies).
+    workers : int, optional
+        Threads for the design values and damage (default: the usable CPUs).
+    block_points : int, optional
+        Points per block (default: as many as keep one block's shape moments ≤ 16 MiB).
+    keep_moments : bool
+        Keep the shape moments in the result (memory: points × shapes × headings × speeds
+        × 32 bytes) for :meth:`LongTermPoints.condition_moments`.
+    progress : callable(done, total), optional
+        Called after every block with the number of points done.
+
+    Returns
+    -------
+    LongTermPoints
+    """
+    q = float(check_finite("probability", probability))
+    if not 0.0 < q < 1.0:
+        raise ValueError(f"probability must be in (0, 1), got {q:.6g}")
+    if sn is not None and not isinstance(sn, SNCurve):
+        raise ValueError(f"sn must be an SNCurve or None, got {type(sn).__name__}")
+    check_choice("method", method, METHODS)
+    years = float(check_positive("design_life_years", design_life_years, "years"))
+    f_sea = float(check_positive("fraction_at_sea", fraction_at_sea))
+    if f_sea > 1:
+        raise ValueError(f"fraction_at_sea must be in (0, 1], got {f_sea:.6g}")
+    scf = float(check_positive("scf", scf))
+    dff = float(check_positive("dff", dff))
+    n_workers = _default_workers() if workers is None else workers
+    if not isinstance(n_workers, (int, np.integer)) or isinstance(n_workers, bool) or n_workers < 1:
+        raise ValueError(f"workers must be a positive integer, got {workers!r}")
+    if block_points is not None and (not isinstance(block_points, (int, np.integer)) or block_points < 1):
+        raise ValueError(f"block_points must be a positive integer, got {block_points!r}")
+
+    # --- RAOs as (points, heading, omega) per speed; names from the last leading axis
+    rao_list = list(raos) if isinstance(raos, (list, tuple)) else [raos]
+    unpacked = [_unpack_rao(r, f"raos[{i}]") for i, r in enumerate(rao_list)]
+    vals0, om0, hd0, names, units = unpacked[0]
+    if vals0.ndim < 3:
+        raise ValueError(f"raos must have axes (..., response, heading, omega), got shape {vals0.shape}")
+    lead = vals0.shape[:-2]
+    n_pts = math.prod(lead)
+    omega = om0 if omega is None else omega
+    headings = hd0 if headings is None else headings
+    if headings is None:
+        raise ValueError("headings must be given for a bare RAO array, got None")
+    wave_spectra = check_nonnegative("wave_spectra", wave_spectra, "m^2 s/rad")
+    for i, (v, *_) in enumerate(unpacked):
+        if v.shape != vals0.shape:
+            raise ValueError(f"raos[{i}] must have the shape of raos[0] {vals0.shape}, got {v.shape}")
+    flat = [v.reshape(n_pts, *v.shape[-2:]) for v, *_ in unpacked]
+    n_resp = lead[-1]
+    names = tuple(names) if names is not None else tuple(f"response_{i}" for i in range(n_resp))
+    units = tuple(units) if units is not None else ("",) * n_resp
+    if len(names) != n_resp or len(units) != n_resp:
+        raise ValueError(f"names and units must have one entry per response ({n_resp}), got {len(names)} and "
+                         f"{len(units)}")
+    # label of every flattened point, for the peak-check messages of response_moments
+    labels = np.array([names[i % n_resp] if len(lead) == 1 else
+                       f"{names[i % n_resp]}{list(np.unravel_index(i // n_resp, lead[:-1]))}" for i in range(n_pts)],
+                      dtype=object)
+
+    # --- conditions: (cell, mean heading, speed) → (shape, mean heading, speed), scale a_c
+    shapes = spectrum_shapes(wave_spectra, rtol=shape_rtol) if group_shapes else _identity_shapes(wave_spectra)
+    n_cells, n_shp = shapes.scale.size, shapes.shapes.shape[0]
+    speeds = np.atleast_1d(check_nonnegative("speed", speed, "m/s")).ravel()
+    n_mean = np.atleast_1d(np.asarray(headings if mean_headings is None else mean_headings)).size
+    w = longterm.condition_weights(cell_probability=cell_probability, n_headings=n_mean,
+                                   heading_probability=heading_probability, speeds=speeds,
+                                   speed_probability=speed_probability, speed_reduction=speed_reduction, hs=hs)
+    if w.shape[0] != n_cells:
+        raise ValueError(f"cell_probability must have one entry per wave spectrum ({n_cells}), got {w.shape[0]}")
+    n_u = speeds.size
+    per_shape = n_mean * n_u
+    cell_part = shapes.index[:, None, None] * per_shape
+    bu = np.arange(n_mean)[None, :, None] * n_u + np.arange(n_u)[None, None, :]
+    shape_index = (cell_part + bu).ravel()  # condition (c, b, u) → column of the shape moments
+    moment_scale = np.broadcast_to(shapes.scale[:, None, None], w.shape).ravel().copy()
+    weights = w.ravel()
+    damage_scale = years * longterm.SECONDS_PER_YEAR * f_sea  # seconds at sea in the design life
+
+    n_cols = n_shp * per_shape
+    if block_points is None:
+        block_points = max(1, min(n_pts, _BLOCK_BYTES // (8 * len(_ORDERS) * n_cols)))
+    value = np.empty(n_pts)
+    damage = None if sn is None else np.empty(n_pts)
+    kept = np.empty((n_pts, n_shp, n_mean, n_u, len(_ORDERS))) if keep_moments else None
+
+    def sub_block(m: np.ndarray, rows: slice, out_rows: slice) -> None:
+        mb = m[rows].reshape(-1, n_cols, len(_ORDERS))
+        value[out_rows] = longterm.value_at_probability_scaled(
+            q, mb[..., 0], mb[..., 2], moment_scale=moment_scale, shape_index=shape_index, weights=weights)
+        if damage is not None:
+            rate = weighted_damage_rate(mb, moment_scale=moment_scale * scf**2, shape_index=shape_index,
+                                        weights=weights, sn=sn, method=method)
+            damage[out_rows] = rate * damage_scale
+
+    with ThreadPoolExecutor(max_workers=n_workers) as pool:
+        for p0 in range(0, n_pts, block_points):
+            ps = slice(p0, min(n_pts, p0 + block_points))
+            mom = response_moments(
+                [v[ps] for v in flat], omega, shapes.shapes, spreading, speeds, headings=headings,
+                mean_headings=mean_headings, orders=_ORDERS, depth=depth, peak_check=peak_check,
+                peak_rtol=peak_rtol, names=labels[ps],
+            ).m  # (block, n_shp, n_mean, n_u, 4)
+            nb = ps.stop - ps.start
+            if kept is not None:
+                kept[ps] = mom
+            step = -(-nb // n_workers)
+            futures = [pool.submit(sub_block, mom, slice(s0, min(nb, s0 + step)),
+                                   slice(p0 + s0, p0 + min(nb, s0 + step))) for s0 in range(0, nb, step)]
+            for fut in futures:
+                fut.result()  # re-raises a worker's exception here
+            if progress is not None:
+                progress(ps.stop, n_pts)
+
+    shape_out = lead
+    return LongTermPoints(
+        design_value=value.reshape(shape_out),
+        probability=q,
+        damage=None if damage is None else damage.reshape(shape_out),
+        utilisation=None if damage is None else (dff * damage).reshape(shape_out),
+        life_years=None if damage is None else _life(years, damage).reshape(shape_out),
+        method=method if sn is not None else None,
+        names=names,
+        units=units,
+        n_shapes=n_cols,
+        n_conditions=weights.size,
+        weights=w,
+        shapes=shapes,
+        shape_moments=None if kept is None else kept.reshape(*lead, n_shp, n_mean, n_u, len(_ORDERS)),
+    )
+
+
+def _life(years: float, damage: np.ndarray) -> np.ndarray:
+    with np.errstate(divide="ignore"):
+        return np.where(damage > 0, years / np.where(damage > 0, damage, 1.0), np.inf)
