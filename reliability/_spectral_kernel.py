@@ -91,6 +91,12 @@ def moments_kernel(
     -------
     ndarray, shape (n_pts, n_s, n_b, n_u, n_k)
         Moments m_k in (unit)²·(rad/s)^k.
+
+    Raises
+    ------
+    ValueError
+        If |H|² of a chunk is not finite (a NaN or inf RAO entry: one max per chunk, which
+        NaN propagates through, instead of a separate pass over the complex input).
     """
     n_pts, n_h, n_w = values[0].shape
     n_s = spectra.shape[0]
@@ -135,6 +141,9 @@ def moments_kernel(
                 np.multiply(hv[..., 0], hv[..., 0], out=P)
                 np.multiply(hv[..., 1], hv[..., 1], out=im2)
                 P += im2
+                if b_start == 0 and not np.isfinite(P.max()):  # NaN propagates through max
+                    raise ValueError(f"raos[{u if len(values) > 1 else 0}] must be finite, got non-finite entries "
+                                     "(or |H| above 1e154, whose square overflows)")
                 if on_power is not None and b_start == 0:
                     on_power(P, float(U))
                 for s0 in range(0, c, sub):

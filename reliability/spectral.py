@@ -443,8 +443,7 @@ def response_moments(
             hd.shape != grid_raw.shape or not np.allclose(np.mod(hd, _TWO_PI), grid_raw, rtol=0, atol=1e-12)
         ):
             raise ValueError(f"headings must equal raos[{i}].headings, got grids that differ")
-        if not np.all(np.isfinite(vals)):
-            raise ValueError(f"raos[{i}] must be finite, got non-finite entries")
+        # finiteness is checked by the kernel on |H|² chunk by chunk (one cheap max per chunk)
     order_h = np.argsort(grid_raw)
     grid = grid_raw[order_h]
     if n_h > 1 and np.min(np.diff(np.append(grid, grid[0] + _TWO_PI))) <= _HEADING_TOL:
