@@ -276,6 +276,26 @@ def value_at_probability_scaled(q, shape_m0, shape_m2, *, moment_scale, shape_in
     ndarray, shape broadcast(q, shape_m0[..., 0])
         x (response unit); 0 for points where no condition has cycles.
     """
+    shape, sm0f, sm2f, log_qf, table, n_cond = _scaled_problem(
+        q, shape_m0, shape_m2, moment_scale=moment_scale, shape_index=shape_index, weights=weights,
+        rtol=rtol, max_iter=max_iter)
+
+    def block_terms(rs):
+        return _scaled_terms(sm0f[rs], sm2f[rs], table, log_qf[rs], rtol)
+
+    u = _solve_blocks(log_qf.size, n_cond, block_terms, rtol, max_iter)
+    return np.sqrt(u).reshape(shape)
+
+
+def _scaled_problem(q, shape_m0, shape_m2, *, moment_scale, shape_index, weights, rtol, max_iter):
+    """Validated inputs of :func:`value_at_probability_scaled` (shared with the compiled front
+    end, reliability/_longterm_solver_numba.py).
+
+    Returns ``(shape, sm0f, sm2f, log_qf, table, n_cond)``: the output shape, the shape
+    moments (n_points, n_shapes) and ln q (n_points,) broadcast and flattened over the points,
+    the :class:`_ShapeTable` of the conditions with cycles (scale > 0 and weight > 0) and the
+    condition count of the pruning bound, max(that number, 1).
+    """
     log_q = _check_q(q)
     _check_solver(rtol, max_iter)
     sm0 = _nonnegative("shape_m0", shape_m0)
@@ -307,11 +327,7 @@ def value_at_probability_scaled(q, shape_m0, shape_m2, *, moment_scale, shape_in
     cond = np.flatnonzero((scale > 0) & (w > 0))
     table = _ShapeTable(scale[cond], index[cond], w[cond], n_shapes)
 
-    def block_terms(rs):
-        return _scaled_terms(sm0f[rs], sm2f[rs], table, log_qf[rs], rtol)
-
-    u = _solve_blocks(log_qf.size, max(cond.size, 1), block_terms, rtol, max_iter)
-    return np.sqrt(u).reshape(shape)
+    return shape, sm0f, sm2f, log_qf, table, max(cond.size, 1)
 
 
 #: (point, condition) terms per block of :func:`value_at_probability` (speed only: the
@@ -357,14 +373,19 @@ def _solve_blocks(n_pts, n_cond, block_terms, rtol, max_iter) -> np.ndarray:
             ub, nf = _solve_terms(lcq, inv, starts, m0max, n_cond, rtol, max_iter)
             u[r0 + live] = ub
             failed += nf
+    _warn_not_converged(failed, rtol, max_iter, stacklevel=4)
+    return u
+
+
+def _warn_not_converged(failed: int, rtol: float, max_iter: int, *, stacklevel: int) -> None:
+    """The :class:`ShipStrengthWarning` of points not converged in ``max_iter`` iterations."""
     if failed:
         warnings.warn(
             f"value_at_probability: Newton iteration did not converge to rtol={rtol:g} in {max_iter} "
             f"iterations at {failed} point(s); values there are lower bounds",
             ShipStrengthWarning,
-            stacklevel=3,
+            stacklevel=stacklevel,
         )
-    return u
 
 
 def cycles_per_year(m0, m2, weights, *, fraction_at_sea: float = 1.0):

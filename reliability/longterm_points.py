@@ -20,9 +20,14 @@ default) → long-term spectral fatigue damage — without ever holding the mome
 2. **Streaming.** Points are processed in blocks (``block_points``): the moments of one
    block (BLAS, all cores), then the block's design values
    (:func:`reliability.longterm.value_at_probability_scaled`) and damage
-   (:func:`reliability.fatigue._shape_damage.weighted_damage_rate`) in ``workers``
-   threads on sub-blocks (numpy and scipy.special ufuncs release the GIL). Memory is
-   bounded by the block, whatever the number of points.
+   (:func:`reliability.fatigue._shape_damage.weighted_damage_rate`). Memory is bounded by
+   the block, whatever the number of points.
+3. **Kernels.** With numba installed (the optional extra ``shipstrength[fast]``) the
+   design values and damage run compiled and parallel over points
+   (reliability/_longterm_solver_numba.py, reliability/fatigue/_shape_damage_numba.py;
+   equal to the numpy kernels to ~1e-13, tested); without it the numpy kernels run in
+   ``workers`` Python threads on sub-blocks (measured: little gain — the kernels' many
+   short ufunc calls hold the GIL between them).
 
 The results equal :func:`reliability.longterm.long_term` and
 :func:`reliability.fatigue.long_term_damage` on the full per-condition moments (tested to
@@ -36,6 +41,7 @@ import math
 import os
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any
 
@@ -48,12 +54,17 @@ from reliability.fatigue import METHODS, SNCurve
 from reliability.fatigue._shape_damage import weighted_damage_rate
 from reliability.spectral import _unpack_rao, response_moments
 
-__all__ = ["LongTermPoints", "SpectrumShapes", "long_term_points", "spectrum_shapes"]
+__all__ = ["LongTermPoints", "SpectrumShapes", "long_term_points", "numba_available", "spectrum_shapes"]
 
 #: Moment orders the chain needs: m0, m2 (design values), m1, m4 (Dirlik, TB).
 _ORDERS = (0, 1, 2, 4)
 #: Relative floor of the entrywise shape check (:func:`spectrum_shapes`).
 _FLOOR = 1e-100
+#: Temporaries of the moments of one block (``response_moments(max_bytes=...)``): chunks of
+#: |H|² small enough to be re-read from cache by the kernel's sub-blocks (measured on the
+#: issue-5 workload: 32 MiB ~15 % faster than the 256 MiB default; 12 MiB splits the mean
+#: headings and is slower).
+_MOMENT_BYTES = 32 * 2**20
 #: Default bound [bytes] on one block's shape moments (points × shapes × headings × speeds
 #: × 4 × 8 B): below glibc's largest mmap threshold (32 MiB), so the block buffers are
 #: recycled by the allocator instead of page-faulted in afresh for every block.
@@ -173,6 +184,8 @@ class LongTermPoints:
         Moments m0, m1, m2, m4 of the unit shapes (``keep_moments=True`` only); condition
         (c, b, u) has ``shapes.scale[c] * shape_moments[..., shapes.index[c], b, u, :]``,
         see :meth:`condition_moments`.
+    backend : str
+        Kernels used: "numba" (compiled) or "numpy".
     """
 
     design_value: np.ndarray
@@ -188,6 +201,7 @@ class LongTermPoints:
     weights: np.ndarray
     shapes: SpectrumShapes
     shape_moments: np.ndarray | None
+    backend: str = "numpy"
 
     def condition_moments(self, point=()) -> np.ndarray:
         """Moments m0, m1, m2, m4 of every condition of one response, (n_cells, n_mean, n_speed, 4).
@@ -201,6 +215,47 @@ class LongTermPoints:
         if m.ndim != 4:
             raise ValueError(f"point must index one response of shape {self.design_value.shape}, got {point!r}")
         return self.shapes.scale[:, None, None, None] * m[self.shapes.index]
+
+
+# ----------------------------------------------------------------------------- kernels
+_BACKENDS = ("auto", "numba", "numpy")
+
+
+def numba_available() -> bool:
+    """True when the compiled kernels can be used (numba installed: ``pip install shipstrength[fast]``)."""
+    from reliability import _longterm_solver_numba
+    from reliability.fatigue import _shape_damage_numba
+
+    return bool(_longterm_solver_numba.AVAILABLE and _shape_damage_numba.AVAILABLE)
+
+
+def _kernels(backend: str):
+    """(values kernel, damage kernel, compiled?) for ``backend`` (checked by the caller)."""
+    if backend == "numpy" or (backend == "auto" and not numba_available()):
+        return longterm.value_at_probability_scaled, weighted_damage_rate, False
+    if not numba_available():
+        raise ValueError("backend must be 'auto' or 'numpy' when numba is not installed "
+                         "(pip install 'shipstrength[fast]'), got 'numba'")
+    from reliability._longterm_solver_numba import value_at_probability_scaled_numba
+    from reliability.fatigue._shape_damage_numba import weighted_damage_rate_numba
+
+    return value_at_probability_scaled_numba, weighted_damage_rate_numba, True
+
+
+@contextmanager
+def _numba_threads(n: int | None):
+    """Run the block with numba's thread count set to ``n`` (restored after); None: untouched."""
+    if n is None:
+        yield
+        return
+    import numba
+
+    before = numba.get_num_threads()
+    numba.set_num_threads(max(1, min(int(n), numba.config.NUMBA_NUM_THREADS)))
+    try:
+        yield
+    finally:
+        numba.set_num_threads(before)
 
 
 # ----------------------------------------------------------------------------- pipeline
@@ -237,6 +292,7 @@ def long_term_points(
     peak_rtol: float = 1e-3,
     shape_rtol: float = 1e-12,
     group_shapes: bool = True,
+    backend: str = "auto",
     workers: int | None = None,
     block_points: int | None = None,
     keep_moments: bool = False,
@@ -284,8 +340,13 @@ def long_term_points(
     group_shapes : bool
         Group the spectra into shapes (default); False computes the moments of every
         spectrum (the general path: same results, more work when spectra are scaled copies).
+    backend : {"auto", "numba", "numpy"}
+        Kernels of the design values and damage: compiled with numba (the optional extra
+        ``shipstrength[fast]``; equal to the numpy kernels to ~1e-13, tested) or numpy;
+        "auto" takes numba when it is installed.
     workers : int, optional
-        Threads for the design values and damage (default: the usable CPUs).
+        Threads for the design values and damage (default: the usable CPUs): numba's
+        threads, or Python threads over sub-blocks for the numpy kernels.
     block_points : int, optional
         Points per block (default: as many as keep one block's shape moments ≤ 16 MiB).
     keep_moments : bool
@@ -304,6 +365,7 @@ def long_term_points(
     if sn is not None and not isinstance(sn, SNCurve):
         raise ValueError(f"sn must be an SNCurve or None, got {type(sn).__name__}")
     check_choice("method", method, METHODS)
+    check_choice("backend", backend, _BACKENDS)
     years = float(check_positive("design_life_years", design_life_years, "years"))
     f_sea = float(check_positive("fraction_at_sea", fraction_at_sea))
     if f_sea > 1:
@@ -370,31 +432,37 @@ def long_term_points(
     damage = None if sn is None else np.empty(n_pts)
     kept = np.empty((n_pts, n_shp, n_mean, n_u, len(_ORDERS))) if keep_moments else None
 
+    values_fn, damage_fn, compiled = _kernels(backend)
+
     def sub_block(m: np.ndarray, rows: slice, out_rows: slice) -> None:
         mb = m[rows].reshape(-1, n_cols, len(_ORDERS))
-        value[out_rows] = longterm.value_at_probability_scaled(
-            q, mb[..., 0], mb[..., 2], moment_scale=moment_scale, shape_index=shape_index, weights=weights)
+        value[out_rows] = values_fn(q, mb[..., 0], mb[..., 2], moment_scale=moment_scale, shape_index=shape_index,
+                                    weights=weights)
         if damage is not None:
-            rate = weighted_damage_rate(mb, moment_scale=moment_scale * scf**2, shape_index=shape_index,
-                                        weights=weights, sn=sn, method=method)
+            rate = damage_fn(mb, moment_scale=moment_scale * scf**2, shape_index=shape_index, weights=weights, sn=sn,
+                             method=method)
             damage[out_rows] = rate * damage_scale
 
-    with ThreadPoolExecutor(max_workers=n_workers) as pool:
+    with _numba_threads(n_workers if compiled else None), \
+            ThreadPoolExecutor(max_workers=1 if compiled else n_workers) as pool:
         for p0 in range(0, n_pts, block_points):
             ps = slice(p0, min(n_pts, p0 + block_points))
             mom = response_moments(
                 [v[ps] for v in flat], omega, shapes.shapes, spreading, speeds, headings=headings,
                 mean_headings=mean_headings, orders=_ORDERS, depth=depth, peak_check=peak_check,
-                peak_rtol=peak_rtol, names=labels[ps],
+                peak_rtol=peak_rtol, names=labels[ps], max_bytes=_MOMENT_BYTES,
             ).m  # (block, n_shp, n_mean, n_u, 4)
             nb = ps.stop - ps.start
             if kept is not None:
                 kept[ps] = mom
-            step = -(-nb // n_workers)
-            futures = [pool.submit(sub_block, mom, slice(s0, min(nb, s0 + step)),
-                                   slice(p0 + s0, p0 + min(nb, s0 + step))) for s0 in range(0, nb, step)]
-            for fut in futures:
-                fut.result()  # re-raises a worker's exception here
+            if compiled:  # numba's own threads over the points, called from this thread only
+                sub_block(mom, slice(0, nb), ps)
+            else:  # numpy: sub-blocks in worker threads (ufuncs release the GIL)
+                step = -(-nb // n_workers)
+                futures = [pool.submit(sub_block, mom, slice(s0, min(nb, s0 + step)),
+                                       slice(p0 + s0, p0 + min(nb, s0 + step))) for s0 in range(0, nb, step)]
+                for fut in futures:
+                    fut.result()  # re-raises a worker's exception here
             if progress is not None:
                 progress(ps.stop, n_pts)
 
@@ -413,6 +481,7 @@ def long_term_points(
         weights=w,
         shapes=shapes,
         shape_moments=None if kept is None else kept.reshape(*lead, n_shp, n_mean, n_u, len(_ORDERS)),
+        backend="numba" if compiled else "numpy",
     )
 
 

@@ -521,19 +521,8 @@ def weighted_damage_rate(shape_moments, *, moment_scale, shape_index, weights, s
         [0, 1], at some (point, shape) pair used by a condition with moment_scale > 0
         (the per-condition functions' texts; counted per pair, not per condition).
     """
-    check_choice("method", method, _sm.METHODS)
-    _sm._check_inputs(sn, 1.0)
-    mom = check_nonnegative("shape_moments", shape_moments)
-    if mom.ndim < 2 or mom.shape[-1] != 4:
-        raise ValueError(f"shape_moments must have shape (..., n_shapes, 4) (orders 0, 1, 2, 4), got shape {mom.shape}")
+    mom, scale, idx, w = _validated(shape_moments, moment_scale, shape_index, weights, sn, method)
     lead, n_shapes = mom.shape[:-2], mom.shape[-2]
-    scale = check_nonnegative("moment_scale", moment_scale)
-    if scale.ndim != 1:
-        raise ValueError(f"moment_scale must be a 1-D array (one factor per condition), got shape {scale.shape}")
-    w = check_nonnegative("weights", weights)
-    if w.shape != scale.shape:
-        raise ValueError(f"weights must have shape {scale.shape} like moment_scale, got shape {w.shape}")
-    idx = _check_shape_index(shape_index, scale.size, n_shapes)
     flat = mom.reshape(-1, n_shapes, 4)
     n_points = flat.shape[0]
     cond = _conditions(scale, idx, w, n_shapes)
@@ -568,12 +557,38 @@ def weighted_damage_rate(shape_moments, *, moment_scale, shape_index, weights, s
                 rows = slice(b0, b0 + step)
                 a1_b = a1[rows]
                 out[c0 + b0:c0 + b0 + step] += law.rate(k[rows], a1_b, a1_b if a2 is a1 else a2[rows], buf)
+    _warn_flagged(method, n_flagged)
+    return out.reshape(lead)
+
+
+def _validated(shape_moments, moment_scale, shape_index, weights, sn, method):
+    """Checked inputs of :func:`weighted_damage_rate` (shared with the compiled front end,
+    reliability.fatigue._shape_damage_numba): ``(moments (..., S, 4), scale (C,), shape
+    index (C,) intp, weights (C,))`` as float arrays; ValueError with the documented texts.
+    The moment inequalities are checked later, per block (spectral_parameters' message)."""
+    check_choice("method", method, _sm.METHODS)
+    _sm._check_inputs(sn, 1.0)
+    mom = check_nonnegative("shape_moments", shape_moments)
+    if mom.ndim < 2 or mom.shape[-1] != 4:
+        raise ValueError(f"shape_moments must have shape (..., n_shapes, 4) (orders 0, 1, 2, 4), got shape {mom.shape}")
+    scale = check_nonnegative("moment_scale", moment_scale)
+    if scale.ndim != 1:
+        raise ValueError(f"moment_scale must be a 1-D array (one factor per condition), got shape {scale.shape}")
+    w = check_nonnegative("weights", weights)
+    if w.shape != scale.shape:
+        raise ValueError(f"weights must have shape {scale.shape} like moment_scale, got shape {w.shape}")
+    idx = _check_shape_index(shape_index, scale.size, mom.shape[-2])
+    return mom, scale, idx, w
+
+
+def _warn_flagged(method: str, n_flagged: int, stacklevel: int = 3):
+    """The out-of-fitted-range warning of ``method`` for ``n_flagged`` (point, shape) pairs
+    (shared with the compiled front end); ``stacklevel`` 3 points at the caller of the kernel."""
     if n_flagged and method == "dirlik":
         warnings.warn(
             f"Dirlik coefficients outside the fitted range at {n_flagged} (point, shape) pair(s) "
             "(D2 < 0, D3 < 0 or Q <= 0): the range density is not a density there",
-            ShipStrengthWarning, stacklevel=2)
+            ShipStrengthWarning, stacklevel=stacklevel)
     elif n_flagged:
         warnings.warn("Tovo–Benasciutti weight b outside [0, 1]: spectrum outside the fitted range",
-                      ShipStrengthWarning, stacklevel=2)
-    return out.reshape(lead)
+                      ShipStrengthWarning, stacklevel=stacklevel)

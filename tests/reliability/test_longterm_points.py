@@ -15,7 +15,8 @@ import pytest
 
 from reliability import longterm
 from reliability.fatigue import SNCurve, long_term_damage
-from reliability.longterm_points import long_term_points, spectrum_shapes
+from reliability import longterm_points as ltp
+from reliability.longterm_points import long_term_points, numba_available, spectrum_shapes
 from reliability.spectral import response_moments
 from seastates import scatter, spectra, spreading
 from seastates.encounter import wavenumber
@@ -114,13 +115,19 @@ def _reference(case, sn, method="dirlik", q=1e-8, scf=1.0):
     return x, d
 
 
+BACKENDS = ["numpy", pytest.param("numba", marks=pytest.mark.skipif(not numba_available(),
+                                                                    reason="numba not installed (extra 'fast')"))]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("workers,block_points", [(1, None), (2, 1), (2, 4), (3, 5)])
-def test_pipeline_equals_the_unfused_chain(case, workers, block_points):
+def test_pipeline_equals_the_unfused_chain(case, workers, block_points, backend):
     sn = SNCurve.dnv("D", "air")
     x_ref, d_ref = _reference(case, sn)
     res = long_term_points(case["raos"], OMEGA, case["s"], case["spread"], case["speeds"], cell_probability=case["p"],
                            headings=HEADINGS, hs=case["hs"], sn=sn, workers=workers, block_points=block_points,
-                           **case["prof"])
+                           backend=backend, **case["prof"])
+    assert res.backend == backend
     assert res.design_value.shape == res.damage.shape == (2, 3)
     # tolerance: the shapes reproduce each spectrum to 1e-12 entrywise, so each moment to
     # 1e-12 relative; the rest is round-off of two different summation orders (~1e-14)
@@ -130,13 +137,17 @@ def test_pipeline_equals_the_unfused_chain(case, workers, block_points):
     assert res.n_conditions == case["hs"].size * HEADINGS.size * 2
 
 
-@pytest.mark.parametrize("method", ["narrowband", "wirsching_light", "tovo_benasciutti"])
-def test_pipeline_other_methods_probability_and_scf(case, method):
-    sn = SNCurve(m=3.0, log_a=12.164)  # one slope
+@pytest.mark.parametrize("backend", BACKENDS)
+@pytest.mark.parametrize("method,sn", [("narrowband", SNCurve(m=3.0, log_a=12.164)),  # one slope
+                                       ("wirsching_light", SNCurve.dnv("F", "seawater_cp")),
+                                       ("tovo_benasciutti", SNCurve(m=3.0, log_a=12.164)),
+                                       ("dirlik", SNCurve(m=3.0, log_a=12.164)),
+                                       ("tovo_benasciutti", SNCurve.dnv("D", "air"))])
+def test_pipeline_other_methods_probability_and_scf(case, method, sn, backend):
     x_ref, d_ref = _reference(case, sn, method=method, q=1e-5, scf=1.7)
     res = long_term_points(case["raos"], OMEGA, case["s"], case["spread"], case["speeds"], cell_probability=case["p"],
                            headings=HEADINGS, hs=case["hs"], sn=sn, method=method, probability=1e-5, scf=1.7,
-                           dff=2.0, **case["prof"])
+                           dff=2.0, backend=backend, **case["prof"])
     np.testing.assert_allclose(res.design_value, x_ref, rtol=1e-10)
     np.testing.assert_allclose(res.damage, d_ref, rtol=1e-10)
     np.testing.assert_allclose(res.utilisation, 2.0 * d_ref, rtol=1e-10)
@@ -191,3 +202,14 @@ def test_bad_input_is_named(case):
         long_term_points(*args, cell_probability=case["p"])
     with pytest.raises(TypeError):
         long_term_points(*args, **kw, unknown=1)
+    with pytest.raises(ValueError, match="backend"):
+        long_term_points(*args, **kw, backend="fortran")
+
+
+def test_numba_backend_without_numba_is_a_clear_error(case, monkeypatch):
+    monkeypatch.setattr(ltp, "numba_available", lambda: False)
+    args = (case["raos"][0], OMEGA, case["s"], None, 2.0)
+    with pytest.raises(ValueError, match=r"numba is not installed \(pip install 'shipstrength\[fast\]'\)"):
+        long_term_points(*args, cell_probability=case["p"], headings=HEADINGS, backend="numba")
+    # "auto" falls back to the numpy kernels
+    assert long_term_points(*args, cell_probability=case["p"], headings=HEADINGS).backend == "numpy"
