@@ -37,7 +37,7 @@ remaining error of Newton's quadratic convergence is ~(rtol)² u; both prune wit
 relative error ≤ 1e-3·rtol on u. What remains is rounding in the sums (a few ulp of s0,
 i.e. ~1e-16 on f, ~1e-17 relative on u since |f'| u ≈ ln(1/q)) and the order of summation,
 so x agrees with the numpy kernel to ~1e-15 (asserted ≤ 1e-13 in
-tests/reliability/test_longterm_values_numba.py).
+tests/reliability/test_numba_kernels.py).
 
 Threads: the caller chooses them with ``numba.set_num_threads`` (call from the main thread
 only). Scratch arrays are allocated per chunk of points inside the parallel loop (no
@@ -56,6 +56,7 @@ import numpy as np
 
 from reliability import longterm as _longterm
 from reliability._longterm_solver import _PRUNE_FRACTION
+from reliability._numba_exp import T_MIN as _T_MIN
 
 try:
     import numba
@@ -130,29 +131,16 @@ def value_at_probability_scaled_numba(q, shape_m0, shape_m2, *, moment_scale, sh
     return np.sqrt(u).reshape(shape)
 
 
-#: exp(t) = 2^k·P(r), k = round(t/ln 2), r = t − k ln 2 in two parts (Cody & Waite 1980,
-#: "Software Manual for the Elementary Functions", ch. 6): LN2_HI has 11 trailing zero bits,
-#: so k·LN2_HI is exact for |k| < 2^11; |r| ≤ ln2/2 + 1e-16.
-_LOG2E = 1.4426950408889634
-_LN2_HI = 6.93147180369123816490e-01
-_LN2_LO = 1.90821492927058770002e-10
-_ROUND = 6755399441055744.0  # 1.5·2^52: (y + _ROUND) − _ROUND rounds |y| < 2^51 to an integer
-#: Lowest exponent passed to the polynomial: exp(−708) ≈ 3.3e−308 is still normal; lower t
-#: (terms ≤ 1e−307 of a sum s0 ≥ 1, see _exp_sums) are evaluated as exp(−708).
-_T_MIN = -708.0
-
-
 if AVAILABLE:
+    from reliability._numba_exp import exp_poly
 
     @numba.njit(cache=True, fastmath=False, error_model="numpy")
     def _exp_sums(lcq, inv, k, u, e, bits):  # pragma: no cover - compiled
         """s0 = Σ e_i, s1 = Σ e_i inv_i with e_i = exp(lcq_i − u inv_i), i < k.
 
-        The exponential is evaluated by :data:`_LOG2E`… range reduction and the degree-13
-        Taylor polynomial of e^r (remainder |r|^14/14! ≤ 0.347^14/14! = 4e−18, below
-        ½ ulp), written so that the loop vectorises (libm's scalar exp does not): measured
-        ≤ 1.01 ulp from numpy.exp over t ∈ [−708, 0]
-        (tests/reliability/test_longterm_values_numba.py). Every t here is ≤ 0: u ≥ u0 =
+        The exponential is that of reliability/_numba_exp.py (Cody–Waite range reduction,
+        degree-13 Taylor polynomial, ≤ 1.01 ulp from numpy.exp over t ∈ [−708, 0]), written
+        so that the loop vectorises (libm's scalar exp does not). Every t here is ≤ 0: u ≥ u0 =
         max_i lcq_i/inv_i (or lcq_i ≤ 0 for all i when u0 = 0), so 2^k needs no overflow
         check, and values below exp(−708) only occur for terms negligible against s0 ≥ 1.
         ``e`` (float64) and ``bits`` (int64) are scratch of length ≥ k.
@@ -161,11 +149,8 @@ if AVAILABLE:
         for i in range(k):
             t = lcq[i] - inv[i] * u
             t = t if t > _T_MIN else _T_MIN
-            kf = (t * _LOG2E + _ROUND) - _ROUND
-            r = (t - kf * _LN2_HI) - kf * _LN2_LO
-            e[i] = 1.0 + r * (1.0 + r * (0.5 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120 + r * (
-                1.0 / 720 + r * (1.0 / 5040 + r * (1.0 / 40320 + r * (1.0 / 362880 + r * (
-                    1.0 / 3628800 + r * (1.0 / 39916800 + r * (1.0 / 479001600 + r * (1.0 / 6227020800)))))))))))))
+            p, kf = exp_poly(t)
+            e[i] = p
             bits[i] = (np.int64(kf) + 1023) << 52  # 2^k as an IEEE double, −1022 ≤ k ≤ 0
         # four partial sums (independent add chains); the order differs from numpy's, by rounding only
         a0 = a1 = a2 = a3 = 0.0

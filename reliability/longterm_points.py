@@ -69,6 +69,11 @@ _MOMENT_BYTES = 32 * 2**20
 #: × 4 × 8 B): below glibc's largest mmap threshold (32 MiB), so the block buffers are
 #: recycled by the allocator instead of page-faulted in afresh for every block.
 _BLOCK_BYTES = 16 * 2**20
+#: The same bound with the compiled kernels: fewer, larger blocks, because OpenBLAS's worker
+#: threads keep spinning for a while after each matrix product of the moments and take the
+#: cores from numba's threads (measured: the design values 30-80 % slower right after a
+#: product; the issue-5 workload ~0.2 s faster as one block of 10 000 points than as four).
+_BLOCK_BYTES_COMPILED = 64 * 2**20
 
 
 # ----------------------------------------------------------------------------- shapes
@@ -348,7 +353,8 @@ def long_term_points(
         Threads for the design values and damage (default: the usable CPUs): numba's
         threads, or Python threads over sub-blocks for the numpy kernels.
     block_points : int, optional
-        Points per block (default: as many as keep one block's shape moments ≤ 16 MiB).
+        Points per block (default: as many as keep one block's shape moments ≤ 16 MiB,
+        64 MiB with the compiled kernels).
     keep_moments : bool
         Keep the shape moments in the result (memory: points × shapes × headings × speeds
         × 32 bytes) for :meth:`LongTermPoints.condition_moments`.
@@ -426,13 +432,13 @@ def long_term_points(
     damage_scale = years * longterm.SECONDS_PER_YEAR * f_sea  # seconds at sea in the design life
 
     n_cols = n_shp * per_shape
+    values_fn, damage_fn, compiled = _kernels(backend)
     if block_points is None:
-        block_points = max(1, min(n_pts, _BLOCK_BYTES // (8 * len(_ORDERS) * n_cols)))
+        budget = _BLOCK_BYTES_COMPILED if compiled else _BLOCK_BYTES
+        block_points = max(1, min(n_pts, budget // (8 * len(_ORDERS) * n_cols)))
     value = np.empty(n_pts)
     damage = None if sn is None else np.empty(n_pts)
     kept = np.empty((n_pts, n_shp, n_mean, n_u, len(_ORDERS))) if keep_moments else None
-
-    values_fn, damage_fn, compiled = _kernels(backend)
 
     def sub_block(m: np.ndarray, rows: slice, out_rows: slice) -> None:
         mb = m[rows].reshape(-1, n_cols, len(_ORDERS))

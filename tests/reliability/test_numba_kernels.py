@@ -1,0 +1,225 @@
+"""The compiled (numba) kernels of long_term_points against the numpy kernels and exact values.
+
+Oracles:
+
+* reliability/_numba_exp.py's exponential against numpy.exp (libm, correctly rounded to
+  < 1 ulp); the erfcx table against its mpmath generator and erfc against mpmath at 30 digits;
+* value_at_probability_scaled_numba against reliability.longterm.value_at_probability_scaled
+  (itself tested against brentq in test_longterm_values_fast.py): both stop Newton at
+  |step| ≤ 1e-12 u and prune with a certified 1e-15 bound, so x agrees to rounding (1e-13);
+* weighted_damage_rate_numba against reliability.fatigue._shape_damage.weighted_damage_rate
+  (itself tested against the per-condition methods at 1e-13 in test_fatigue_shape_damage.py):
+  the same closed forms, evaluated in another order with another erfc (≤ 3 ulp) and exp
+  (≤ 1.01 ulp): 1e-13 relative (observed ≤ 1e-14).
+
+Skipped without numba (optional extra "fast"); numba is in the "test" extra, so CI runs them.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+numba = pytest.importorskip("numba")
+
+from reliability import _longterm_solver_numba as vnb  # noqa: E402
+from reliability import _numba_exp, longterm  # noqa: E402
+from reliability.fatigue import METHODS, SNCurve  # noqa: E402
+from reliability.fatigue import _erfcx_table  # noqa: E402
+from reliability.fatigue import _shape_damage as sd  # noqa: E402
+from reliability.fatigue import _shape_damage_numba as dnb  # noqa: E402
+from seastates._validation import ShipStrengthWarning  # noqa: E402
+
+from test_fatigue_shape_damage import CURVES, conditions, make_narrow, shape_moments_bimodal  # noqa: E402
+from test_longterm_values_fast import _random_problem  # noqa: E402
+
+RTOL = 1e-13  # rounding only (module docstring)
+ULP = np.finfo(float).eps
+
+
+# ----------------------------------------------------------------------------- elementary functions
+def test_exp_within_about_one_ulp_of_numpy():
+    rng = np.random.default_rng(0)
+    x = np.concatenate([rng.uniform(0, 708, 200_000), rng.uniform(0, 1, 50_000), [0.0, 1e-300, 708.0, 700.0]])
+    e, bits = np.empty(x.size), np.empty(x.size, dtype=np.int64)
+    _numba_exp.exp_neg_into(x, x.size, e, bits)
+    ref = np.exp(-x)
+    # ≤ 1.01 ulp measured (module docstring); 2 ulp allows the reference's own ½ ulp
+    assert np.max(np.abs(e - ref) / (ref * ULP)) <= 2.0
+    assert e[-4] == 1.0
+    # below T_MIN: clipped to exp(−708), as documented
+    _numba_exp.exp_neg_into(np.array([800.0]), 1, e, bits)
+    assert e[0] == pytest.approx(math.exp(-708.0), rel=2 * ULP)
+
+
+def test_erfcx_table_is_its_generator_and_erfc_is_accurate():
+    mpmath = pytest.importorskip("mpmath")
+    np.testing.assert_array_equal(_erfcx_table.TABLE, _erfcx_table.generate())
+    rng = np.random.default_rng(1)
+    roots = np.concatenate([rng.uniform(0, 8, 1500), rng.uniform(0, 0.2, 300), np.arange(64) / 8.0])
+    roots = roots[roots < 8.0]
+    mpmath.mp.dps = 30
+    got = np.array([dnb._erfc_from_exp(r, r * r, math.exp(-r * r)) for r in roots])
+    ref = np.array([float(mpmath.erfc(mpmath.mpf(float(r)))) for r in roots])
+    # e^{-fl(r²)} from libm (≤ 1 ulp) × (1 − d) × erfcx (≤ 1 ulp): a few ulp in all
+    assert np.max(np.abs(got / ref - 1.0)) <= 4 * ULP
+    # and through the h = 1 path: root = √xs, xs not exactly root²
+    xs = rng.uniform(0, 63.9, 500)
+    got = np.array([dnb._erfc_from_exp(math.sqrt(v), v, math.exp(-v)) for v in xs])
+    # reference at the root the kernel uses, fl(√xs) (erfc's condition number 2 root² would
+    # otherwise turn the ½ ulp of the square root into up to 64 ulp)
+    ref = np.array([float(mpmath.erfc(mpmath.mpf(math.sqrt(v)))) for v in xs])
+    assert np.max(np.abs(got / ref - 1.0)) <= 4 * ULP
+
+
+# ----------------------------------------------------------------------------- design values
+def _scaled_problem(rng, n_pts=300, n_shapes=16, n_cond=900):
+    m0, m2, _ = _random_problem(rng, n_pts, n_shapes)
+    scale = rng.uniform(0.05, 300.0, n_cond)
+    index = rng.integers(0, n_shapes, n_cond)
+    w = rng.uniform(0.0, 1.0, n_cond) ** 4
+    return m0, m2, dict(moment_scale=scale, shape_index=index, weights=w / w.sum())
+
+
+@pytest.mark.parametrize("q", [1e-8, 1e-3, 0.3])
+def test_values_equal_the_numpy_kernel(q):
+    rng = np.random.default_rng(5)
+    m0, m2, kw = _scaled_problem(rng)
+    m0[:5] = 0.0  # points without cycles: x = 0
+    kw["moment_scale"][::7] = 0.0
+    kw["weights"][::11] = 0.0
+    kw["weights"] /= kw["weights"].sum()
+    got = vnb.value_at_probability_scaled_numba(q, m0, m2, **kw)
+    want = longterm.value_at_probability_scaled(q, m0, m2, **kw)
+    np.testing.assert_allclose(got, want, rtol=RTOL, atol=0)
+    assert np.all(got[:5] == 0.0) and np.all(got[5:] > 0)
+
+
+def test_values_broadcast_and_threads_agree():
+    rng = np.random.default_rng(6)
+    m0, m2, kw = _scaled_problem(rng, n_pts=40)
+    q = np.array([1e-8, 1e-4])[:, None]
+    got = vnb.value_at_probability_scaled_numba(q, m0[None], m2[None], **kw)
+    assert got.shape == (2, 40)
+    np.testing.assert_allclose(got, longterm.value_at_probability_scaled(q, m0[None], m2[None], **kw), rtol=RTOL)
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = vnb.value_at_probability_scaled_numba(q, m0[None], m2[None], **kw)
+    finally:
+        numba.set_num_threads(before)
+    np.testing.assert_array_equal(one, got)  # per-point work: the thread count changes no bit
+
+
+def test_values_errors_and_warnings_are_the_numpy_ones():
+    with pytest.raises(ValueError, match=r"shape_index must be in \[0, 2\)"):
+        vnb.value_at_probability_scaled_numba(1e-8, [[1.0, 2.0]], [[1.0, 2.0]], moment_scale=[1.0, 1.0],
+                                              shape_index=[0, 2], weights=[0.5, 0.5])
+    with pytest.raises(ValueError, match="weights must sum to 1"):
+        vnb.value_at_probability_scaled_numba(1e-8, [[1.0, 2.0]], [[1.0, 2.0]], moment_scale=[1.0, 1.0],
+                                              shape_index=[0, 1], weights=[0.5, 0.6])
+    rng = np.random.default_rng(23)
+    m0, m2, kw = _scaled_problem(rng, n_pts=3, n_cond=50)
+    with pytest.warns(ShipStrengthWarning, match="did not converge"):
+        x = vnb.value_at_probability_scaled_numba(1e-8, m0, m2, max_iter=1, **kw)
+    ref = longterm.value_at_probability_scaled(1e-8, m0, m2, **kw)
+    assert np.all(x <= ref * (1 + 1e-15)) and np.all(x > 0)  # one step from below: a lower bound
+
+
+# ----------------------------------------------------------------------------- fatigue damage
+def _damage_case():
+    rng = np.random.default_rng(7)
+    m = shape_moments_bimodal(40, 9, rng, log_sigma=(4.5, 8.5))  # all regimes of x
+    make_narrow(m[:, 3])
+    m[5:9, 4] = 0.0
+    m[10:14, 5, 2:] = 0.0
+    scale, index, weights = conditions(150, 9, rng, zero_every=13)
+    weights[::17] = 0.0
+    near = np.isin(index, [3]) & (scale > 0)
+    scale[near] = 4.0 ** rng.integers(-2, 5, near.sum())  # see test_fatigue_shape_damage
+    return m, dict(moment_scale=scale, shape_index=index, weights=weights)
+
+
+@pytest.mark.parametrize("curve", list(CURVES) + ["dnv_w3_free"])
+@pytest.mark.parametrize("method", list(METHODS))
+def test_damage_equals_the_numpy_kernel(method, curve):
+    m, kw = _damage_case()
+    sn = SNCurve.dnv("W3", "free_corrosion") if curve == "dnv_w3_free" else CURVES[curve]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ShipStrengthWarning)  # out-of-range Dirlik/TB: tested below
+        got = dnb.weighted_damage_rate_numba(m, sn=sn, method=method, **kw)
+        want = sd.weighted_damage_rate(m, sn=sn, method=method, **kw)
+    assert got.shape == (40,) and np.all(got > 0)
+    np.testing.assert_allclose(got, want, rtol=RTOL, atol=0)
+
+
+def test_damage_threads_and_leading_axes():
+    m, kw = _damage_case()
+    sn = SNCurve.dnv("D", "air")
+    got = dnb.weighted_damage_rate_numba(m.reshape(4, 10, 9, 4), sn=sn, **kw)
+    assert got.shape == (4, 10)
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = dnb.weighted_damage_rate_numba(m, sn=sn, **kw)
+    finally:
+        numba.set_num_threads(before)
+    np.testing.assert_array_equal(one.reshape(4, 10), got)  # per-point work: no bit changes
+
+
+def test_damage_warnings_and_errors_are_the_numpy_ones():
+    """Dirlik's out-of-range warning with the shape of test_dirlik_warning_counted_per_used_shape
+    (α2 = α1 (1 − 1e-9): Q = 0). Tovo–Benasciutti's b is in [0, 1] for every realizable
+    (α1, α2) (test_tovo_benasciutti_weight_warning), and the compiled b cannot be patched, so
+    its warning is not reachable here."""
+    sn = SNCurve.dnv("D", "air")
+    m0 = m2 = 1e14
+    a1, a2 = 0.9, 0.9 * (1.0 - 1e-9)
+    odd = [m0, a1 * math.sqrt(m0 * m2), m2, (m2 / a2) ** 2 / m0]
+    fine = [m0, 0.95 * math.sqrt(m0 * m2), m2, (m2 / 0.8) ** 2 / m0]
+    m = np.array([[odd, fine], [fine, fine]])
+    kw = dict(shape_index=[0, 1, 1], weights=[0.5, 0.3, 0.2])
+    with pytest.warns(ShipStrengthWarning, match=r"Dirlik coefficients outside the fitted range at 1 \(point, shape\)"):
+        got = dnb.weighted_damage_rate_numba(m, moment_scale=[1.0, 9.0, 2.0], sn=sn, **kw)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ShipStrengthWarning)
+        want = sd.weighted_damage_rate(m, moment_scale=[1.0, 9.0, 2.0], sn=sn, **kw)
+    np.testing.assert_allclose(got, want, rtol=RTOL)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the flagged shape used only with moment_scale = 0: no warning
+        dnb.weighted_damage_rate_numba(m, moment_scale=[0.0, 9.0, 2.0], sn=sn, **kw)
+    kw = dict(moment_scale=[1e12], shape_index=[0], weights=[1.0])
+    bad = np.array([[[1.0, 2.0, 1.0, 1.0]]])  # α1 = 2 > 1: violates m1² ≤ m0 m2
+    with pytest.raises(ValueError) as np_err:
+        sd.weighted_damage_rate(bad, sn=sn, **kw)
+    with pytest.raises(ValueError) as nb_err:
+        dnb.weighted_damage_rate_numba(bad, sn=sn, **kw)
+    assert str(nb_err.value) == str(np_err.value)
+    with pytest.raises(ValueError, match="method must be one of"):
+        dnb.weighted_damage_rate_numba(m, sn=sn, method="rainflow", **kw)
+
+
+def test_series_terms_cover_the_threshold():
+    """The P(a2, x) series gets enough reciprocals: at x = x_th the last term is < 1e-17."""
+    for sn in (SNCurve.dnv("D", "air"), CURVES["dnv_c_cp"], CURVES["m4_m5"]):
+        for h in (1.0, 2.0):
+            plan = sd._plan(sn, h)
+            if not plan.closed:
+                continue
+            k = dnb._series_terms(plan.a2, plan.x_th)
+            last = np.prod([plan.x_th / (plan.a2 + j) for j in range(1, k - 1)])
+            assert last < dnb._SERIES_TOL
+
+
+def test_without_numba_the_kernels_say_so(monkeypatch):
+    monkeypatch.setattr(vnb, "AVAILABLE", False)
+    monkeypatch.setattr(dnb, "AVAILABLE", False)
+    with pytest.raises(RuntimeError, match=r"needs numba \(pip install 'shipstrength\[fast\]'\)"):
+        vnb.value_at_probability_scaled_numba(1e-8, [[1.0]], [[1.0]], moment_scale=[1.0], shape_index=[0],
+                                              weights=[1.0])
+    with pytest.raises(RuntimeError, match=r"needs numba"):
+        dnb.weighted_damage_rate_numba(np.ones((1, 1, 4)), moment_scale=[1.0], shape_index=[0], weights=[1.0],
+                                       sn=SNCurve.dnv("D", "air"))
