@@ -8,11 +8,14 @@ Bretschneider (ITTC, Hs–Tz) spectra of the cells, the 1e-8 value per point ove
 197 × 12 = 2364 conditions (Rec. 34 cell probability × 1/12 per heading), and the 20-year
 Dirlik damage with the two-slope DNV-RP-C203 D curve in air — run as one call of
 ``reliability.longterm_points.long_term_points``: spectrum shapes (the 197 Bretschneider
-spectra are Hs² times 16 Tz shapes), blocks of points, the design values and the damage in
-worker threads (see that module). Also printed, from the same run:
+spectra are Hs² times 16 Tz shapes), blocks of points, the design values and the damage by
+the compiled kernels when numba is installed (``pip install .[fast]``; the numpy kernels in
+worker threads otherwise; see that module). Also printed, from the same run:
 
 * the same call with ``group_shapes=False`` (moments of all 197 spectra: the general path
-  for spectra that are not scaled copies of each other) and with one worker thread;
+  for spectra that are not scaled copies of each other), with one worker thread and, when
+  numba is installed, with ``backend="numpy"`` (and the largest relative difference of its
+  results to the compiled ones);
 * the unfused chain (``response_moments`` on all cells, then ``value_at_probability`` and
   ``dirlik`` on every condition's moments in memory) on the first 200 points, its stage
   times scaled to all points, and the largest relative difference of the results to it.
@@ -187,12 +190,12 @@ def workload_inputs(n_points: int, *, seed: int = 0) -> dict:
     }
 
 
-def run_pipeline(inp: dict, *, group_shapes: bool = True, workers: int | None = None):
+def run_pipeline(inp: dict, *, group_shapes: bool = True, workers: int | None = None, backend: str = "auto"):
     """The whole workload by ``reliability.longterm_points.long_term_points``: (result, time [s])."""
     return _timed(lambda: long_term_points(
         inp["raos"], inp["omega"], inp["s_wave"], inp["spread"], SPEED, cell_probability=inp["p_cell"],
         headings=inp["headings"], probability=PROBABILITY, sn=inp["sn"], method="dirlik", design_life_years=YEARS,
-        group_shapes=group_shapes, workers=workers))
+        group_shapes=group_shapes, workers=workers, backend=backend))
 
 
 def run_unfused(inp: dict, n_points: int) -> dict:
@@ -285,6 +288,11 @@ def main(argv: list[str] | None = None) -> int:
         peak_gib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / 2**30  # ru_maxrss in KiB (Linux)
         t_general = min(run_pipeline(inp, group_shapes=False)[1] for _ in range(repeat))
         t_serial = min(run_pipeline(inp, workers=1)[1] for _ in range(repeat))
+        if res.backend == "numba":  # the same call with the numpy kernels (no numba installed)
+            res_np, t_np = run_pipeline(inp, backend="numpy")
+            t_np = min([t_np] + [run_pipeline(inp, backend="numpy")[1] for _ in range(repeat - 1)])
+            rel_np = max(float(np.max(np.abs(res.design_value / res_np.design_value - 1.0))),
+                         float(np.max(np.abs(res.damage / res_np.damage - 1.0))))
         ref = run_unfused(inp, n_check)
     n_cells, n_cond = inp["hs"].size, res.n_conditions
     t_work = min(times)
@@ -299,18 +307,26 @@ def main(argv: list[str] | None = None) -> int:
           f"{N_HEADINGS} headings x {N_OMEGA} frequencies ({n_cond} conditions per point)")
     print(f"moments, 1e-8 values and Dirlik damage (DNV D air two-slope) by long_term_points: "
           f"{res.shapes.shapes.shape[0]} spectrum shapes, {res.n_shapes} shape moments per point; "
-          f"best of {repeat} runs")
+          f"{res.backend} kernels; best of {repeat} runs")
     print(f"{'line':<52}{'value':>12}  {'target':<12}verdict")
     rows = [
         ("whole workload [s]", f"{t_work:.3f}", "", ""),
         ("whole workload, first run [s]", f"{t_first:.3f}", "", ""),
         ("whole workload, 1 worker thread [s]", f"{t_serial:.3f}", "", ""),
         ("whole workload, no shape grouping [s]", f"{t_general:.3f}", "", ""),
+    ]
+    if res.backend == "numba":
+        rows += [
+            ("whole workload, numpy kernels [s]", f"{t_np:.3f}", "", ""),
+            ("max rel. difference numba / numpy kernels", f"{rel_np:.2e}", "", ""),
+        ]
+    rows += [
         (f"unfused stages (x{scale_unfused:g} from {n_check} points) [s]", f"{t_unfused:.3f}", "", ""),
         ("bare matmul, moments' flops [s]", f"{t_bound:.3f}", "", ""),
         ("ratio whole workload / bare matmul", f"{t_work / t_bound:.2f}", f"<= {TARGET_RATIO:g}",
          _verdict(t_work / t_bound <= TARGET_RATIO)),
         ("ratio no shape grouping / bare matmul", f"{t_general / t_bound:.2f}", "", ""),
+        *([("ratio numpy kernels / bare matmul", f"{t_np / t_bound:.2f}", "", "")] if res.backend == "numba" else []),
         ("peak memory, ru_maxrss [GiB]", f"{peak_gib:.2f}", f"<= {TARGET_MEMORY_GIB:g}",
          _verdict(peak_gib <= TARGET_MEMORY_GIB)),
         ("max rel. difference to the unfused chain, 1e-8", f"{rel_x:.2e}", "", ""),

@@ -506,7 +506,7 @@ def weighted_damage_rate_numba(shape_moments, *, moment_scale, shape_index, weig
     Notes
     -----
     Threads: numba.prange over points; set the count with ``numba.set_num_threads`` and call
-    from one thread at a time. See docs/conventions.md.
+    from one thread at a time (module docstring).
     """
     if not AVAILABLE:
         raise RuntimeError("weighted_damage_rate_numba needs numba (pip install 'shipstrength[fast]'); "
