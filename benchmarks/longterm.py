@@ -38,7 +38,8 @@ work as the moments (``S @ A``: (197 × 200) @ (200 × points·12·4), and the b
 (200 × points × 12) @ (200 × 12 × 12·4) heading product), on random arrays of those shapes.
 The target is (whole workload) / (bound) ≤ 3; the bound is that of the moments of all 197
 spectra (the issue's definition), although the grouped pipeline does less work. Times are
-the best of ``--repeat`` runs (3), like the bound's. Peak memory is the process's peak
+the best of ``--repeat`` runs (3), the bound's the best of max(5, ``--repeat``) (a slow
+bound run on a noisy machine would flatter the ratio). Peak memory is the process's peak
 resident set size, ``resource.getrusage(RUSAGE_SELF).ru_maxrss`` (whole process, including
 the 384 MB RAO input and the Python interpreter), read right after the pipeline runs
 (before the other runs' and the bound's arrays exist), target ≤ 2 GiB.
@@ -296,7 +297,8 @@ def main(argv: list[str] | None = None) -> int:
         ref = run_unfused(inp, n_check)
     n_cells, n_cond = inp["hs"].size, res.n_conditions
     t_work = min(times)
-    t_bound = bare_matmul_bound(n_points, n_cells, repeat=repeat)
+    # more runs for the bound: on a noisy machine a slow bound run would flatter the ratio
+    t_bound = bare_matmul_bound(n_points, n_cells, repeat=max(5, repeat))
     cmp = flife_comparison(n_spectra, repeat=repeat)
     scale_unfused = n_points / n_check
     t_unfused = sum(ref[k] for k in ("t_moments", "t_values", "t_dirlik")) * scale_unfused
