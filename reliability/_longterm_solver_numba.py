@@ -86,20 +86,8 @@ def value_at_probability_scaled_numba(q, shape_m0, shape_m2, *, moment_scale, sh
 
     Parameters
     ----------
-    q : array_like
-        Probability per cycle, 0 < q < 1, broadcasting with ``shape_m0.shape[:-1]``.
-    shape_m0, shape_m2 : array_like, shape (..., n_shapes)
-        Moments per shape (unit², unit²/s²), ≥ 0, broadcasting against each other.
-    moment_scale : array_like, shape (n_conditions,)
-        Factor of the moments of each condition, ≥ 0 (e.g. (Hs/Hs_ref)²); 0 = no cycles.
-    shape_index : array_like of int, shape (n_conditions,)
-        Shape of each condition, 0 ≤ shape_index < n_shapes.
-    weights : array_like, shape (n_conditions,)
-        Condition probabilities, summing to 1.
-    rtol : float
-        Relative tolerance on u = x² (keyword-only).
-    max_iter : int
-        Newton iterations before giving up with a ShipStrengthWarning (keyword-only).
+    q, shape_m0, shape_m2, moment_scale, shape_index, weights, rtol, max_iter
+        As :func:`reliability.longterm.value_at_probability_scaled` (the last five keyword-only).
 
     Returns
     -------

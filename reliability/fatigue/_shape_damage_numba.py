@@ -514,9 +514,9 @@ def weighted_damage_rate_numba(shape_moments, *, moment_scale, shape_index, weig
     mom, scale, idx, w = _sd._validated(shape_moments, moment_scale, shape_index, weights, sn, method)
     lead, n_shapes = mom.shape[:-2], mom.shape[-2]
     rows = [np.zeros(_SERIES), np.zeros(_SERIES)]
+    plans = {h: _sd._plan(sn, h) for h in (1.0, 2.0)}
     if sn.two_slope:
         h_needed = (2.0,) if method in ("narrowband", "wirsching_light", "tovo_benasciutti") else (1.0, 2.0)
-        plans = {h: _sd._plan(sn, h) for h in (1.0, 2.0)}
         if not all(plans[h].closed for h in h_needed):
             return _sd.weighted_damage_rate(mom, moment_scale=scale, shape_index=idx, weights=w, sn=sn,
                                             method=method)
@@ -543,7 +543,7 @@ def weighted_damage_rate_numba(shape_moments, *, moment_scale, shape_index, weig
         np.ascontiguousarray(suffix, dtype=np.float64), np.ascontiguousarray(gsum, dtype=np.float64),
         _METHOD_CODES[method], bool(sn.two_slope), laws,
         float(sn.switch_range) if sn.two_slope else 1.0, float(sn.m), float(sn.ln_a1),
-        float(_sd._plan(sn, 1.0).gamma_a1), float(_sd._plan(sn, 2.0).gamma_a1),
+        float(plans[1.0].gamma_a1), float(plans[2.0].gamma_a1),
         float(sn.m2) if sn.two_slope else 0.0)
     if bad.any():
         _sm.spectral_parameters(*np.moveaxis(mom, -1, 0))  # raises the documented message
