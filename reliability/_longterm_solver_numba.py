@@ -56,17 +56,15 @@ import numpy as np
 
 from reliability import longterm as _longterm
 from reliability._longterm_solver import _PRUNE_FRACTION
+from reliability import _numba_exp
 from reliability._numba_exp import T_MIN as _T_MIN
-
-try:
-    import numba
-except ImportError:  # optional dependency (extra "fast")
-    numba = None
+from reliability._numba_exp import numba
 
 __all__ = ["AVAILABLE", "value_at_probability_scaled_numba"]
 
-#: True when numba is importable and the compiled kernel can be used.
-AVAILABLE = numba is not None
+#: True when numba is importable (reliability._numba_exp is the one place that tries) and the
+#: compiled kernel can run; tests patch it to False.
+AVAILABLE = _numba_exp.AVAILABLE
 
 #: Points per chunk of the parallel loop (speed only: one scratch allocation per chunk;
 #: 10 000 points make 157 chunks, balanced over the threads by numba's scheduler).

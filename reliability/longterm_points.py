@@ -41,7 +41,7 @@ import math
 import os
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from typing import Any
 
@@ -228,10 +228,9 @@ _BACKENDS = ("auto", "numba", "numpy")
 
 def numba_available() -> bool:
     """True when the compiled kernels can be used (numba installed: ``pip install shipstrength[fast]``)."""
-    from reliability import _longterm_solver_numba
-    from reliability.fatigue import _shape_damage_numba
+    from reliability import _numba_exp
 
-    return bool(_longterm_solver_numba.AVAILABLE and _shape_damage_numba.AVAILABLE)
+    return _numba_exp.AVAILABLE
 
 
 def _kernels(backend: str):
@@ -449,8 +448,9 @@ def long_term_points(
                              method=method)
             damage[out_rows] = rate * damage_scale
 
+    # compiled: numba's threads over the points, called from this thread only (no pool)
     with _numba_threads(n_workers if compiled else None), \
-            ThreadPoolExecutor(max_workers=1 if compiled else n_workers) as pool:
+            (nullcontext() if compiled else ThreadPoolExecutor(max_workers=n_workers)) as pool:
         for p0 in range(0, n_pts, block_points):
             ps = slice(p0, min(n_pts, p0 + block_points))
             mom = response_moments(
@@ -461,7 +461,7 @@ def long_term_points(
             nb = ps.stop - ps.start
             if kept is not None:
                 kept[ps] = mom
-            if compiled:  # numba's own threads over the points, called from this thread only
+            if compiled:
                 sub_block(mom, slice(0, nb), ps)
             else:  # numpy: sub-blocks in worker threads (ufuncs release the GIL)
                 step = -(-nb // n_workers)

@@ -77,20 +77,17 @@ import math
 import numpy as np
 
 from reliability import _numba_exp
+from reliability._numba_exp import numba
 from reliability.fatigue import _erfcx_table
 from reliability.fatigue import _shape_damage as _sd
 from reliability.fatigue import spectral_methods as _sm
 from reliability.fatigue.sn_curves import SNCurve
 
-try:
-    import numba
-except ImportError:  # optional: shipstrength[fast]
-    numba = None
-
 __all__ = ["AVAILABLE", "weighted_damage_rate_numba"]
 
-#: True when numba is importable and the compiled kernel can run.
-AVAILABLE = numba is not None
+#: True when numba is importable (reliability._numba_exp is the one place that tries) and the
+#: compiled kernel can run; tests patch it to False.
+AVAILABLE = _numba_exp.AVAILABLE
 
 #: Method codes of the compiled core (names as in reliability.fatigue.METHODS).
 _METHOD_CODES = {"narrowband": 0, "wirsching_light": 1, "dirlik": 2, "tovo_benasciutti": 3}
